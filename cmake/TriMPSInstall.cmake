@@ -1,4 +1,4 @@
-# Installs TriMPS as a CMake package: find_package(TriMPS) gives the targets TriMPS::particles,
+# Installs TriMPS as a CMake package: find_package(TriMPS) gives the targets TriMPS::particles, TriMPS::distribution,
 # TriMPS::neighbors, TriMPS::operator, TriMPS::solver, TriMPS::io and TriMPS::driver.
 include(CMakePackageConfigHelpers)
 

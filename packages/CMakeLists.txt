@@ -1,6 +1,7 @@
 # The TriMPS library, one target per layer. A layer links only the layers below it, and its
 # include directory is visible only to the layers above it, so a wrong-way include fails to build:
-#   driver -> solver -> operator -> neighbors -> particles,   driver -> io -> particles
+#   driver -> solver -> operator -> neighbors -> particles,   operator -> distribution -> particles,
+#   driver -> io -> particles
 
 # trimps_add_layer(<name> SOURCES <files...> DEPENDS <layers...>)
 function(trimps_add_layer name)
@@ -27,6 +28,10 @@ endfunction()
 trimps_add_layer(particles
   SOURCES particles/src/ParticleSet.cpp particles/src/LatticeConstants.cpp
   DEPENDS)
+trimps_add_layer(distribution
+  SOURCES distribution/src/Collective.cpp distribution/src/Decomposition.cpp distribution/src/Halo.cpp
+          distribution/src/DistributedParticles.cpp
+  DEPENDS particles)
 trimps_add_layer(neighbors
   SOURCES neighbors/src/CellList.cpp
   DEPENDS particles)
@@ -35,7 +40,7 @@ trimps_add_layer(operator
           operator/src/ExplicitUpdate.cpp operator/src/Collision.cpp
           operator/src/PressureGradient.cpp operator/src/PoissonSource.cpp
           operator/src/PoissonMatrix.cpp
-  DEPENDS neighbors)
+  DEPENDS neighbors distribution)
 trimps_add_layer(solver
   SOURCES solver/src/PressureSolver.cpp
   DEPENDS operator)

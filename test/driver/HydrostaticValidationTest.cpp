@@ -65,8 +65,8 @@ HydrostaticRun run(const std::string& method) {
   while (simulation.time() < endTime * (1.0 - 1.0e-12)) {
     simulation.step();
     const auto host = trimps::copyToHost(simulation.particles());
-    if (simulation.time() >= windowStart) samples.push_back(host.pressure(probe.index));
-    for (int i = 0; i < host.size(); ++i) {
+    if (simulation.time() >= windowStart) samples.push_back(simulation.probePressures().at(0));
+    for (int i = 0; i < simulation.particles().numOwned; ++i) {
       if (host.kind(i) == trimps::kindCode(trimps::ParticleKind::Fluid)) {
         result.highestRise = std::max(result.highestRise, host.position(i, 1) - initialTop);
       }

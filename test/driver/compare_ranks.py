@@ -2,16 +2,20 @@
 """Runs one small case on 1 and on N MPI ranks and checks that the results agree, and that two runs
 on N ranks are bit-identical.
 
-usage: compare_ranks.py TRIMPS CASE.yaml WORKDIR RANKS MPIEXEC [MPIEXEC_FLAGS...]
+usage: compare_ranks.py TRIMPS CASE.yaml WORKDIR RANKS PRESSURE_TOL POSITION_TOL MIN_MIGRATED MPIEXEC [FLAGS...]
 
-Agreement: particle positions and pressures of the last snapshot, matched by particle id, and every
-probe value. Today the particles are replicated and only the pressure solve is distributed, so the
-runs differ only through CG, which stops at a relative residual of 1e-8 whatever the rank count:
-over the case's 50 steps that keeps pressures within 1e-6 of the largest pressure and positions
-within 1e-9 m (measured: 1e-9 relative on the 4 mm tank).
+Agreement, in every snapshot, particles matched by global id: positions and velocities, and
+pressures within PRESSURE_TOL times the largest pressure; every probe value likewise. On N ranks the
+particles are decomposed, migrate and have ghosts, but every per-particle sum runs over the same
+neighbours in the same order (the cell list sorts by global id on a global grid), so the runs
+differ only through CG, whose answer depends on the rank count (the AMG hierarchy does) within its
+relative residual of 1e-8. The case file states the tolerances' measured basis. MIN_MIGRATED: the
+N-rank run must report at least this many migrations in summary.json (the case must exercise
+migration). Also: two runs on N ranks are bit-identical (every snapshot and probes.csv).
 """
 import filecmp
 import glob
+import json
 import os
 import shutil
 import subprocess
@@ -29,39 +33,54 @@ def run(command, directory):
         sys.exit(f"FAILED ({result.returncode}): {' '.join(command)}\n{result.stdout}\n{result.stderr}")
 
 
-def last_snapshot(directory):
-    path = sorted(glob.glob(os.path.join(directory, "snapshots", "*.h5")))[-1]
-    with h5py.File(path, "r") as f:
-        order = np.argsort(f["id"][:])
-        return {name: f[name][:][order] for name in ("id", "coordinates", "pressure")}
+def snapshots(directory):
+    result = []
+    for path in sorted(glob.glob(os.path.join(directory, "snapshots", "*.h5"))):
+        with h5py.File(path, "r") as f:
+            order = np.argsort(f["id"][:])
+            result.append({name: f[name][:][order] for name in ("id", "coordinates", "velocity", "pressure", "kind")})
+    return result
 
 
 def main():
     trimps, case, work, ranks = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-    mpiexec = sys.argv[5:]
+    pressure_tolerance, position_tolerance = float(sys.argv[5]), float(sys.argv[6])
+    min_migrated = int(sys.argv[7])
+    mpiexec = sys.argv[8:]
     serial = os.path.join(work, "np1")
     parallel = [os.path.join(work, f"np{ranks}_a"), os.path.join(work, f"np{ranks}_b")]
     run([trimps, case], serial)
     for directory in parallel:
         run(mpiexec + ["-np", str(ranks), trimps, case], directory)
 
-    one, many = last_snapshot(serial), last_snapshot(parallel[0])
-    assert np.array_equal(one["id"], many["id"]), "particle ids differ"
-    scale = np.abs(one["pressure"]).max()
-    pressure_difference = np.abs(one["pressure"] - many["pressure"]).max()
-    position_difference = np.abs(one["coordinates"] - many["coordinates"]).max()
+    failures = []
+    ones, manys = snapshots(serial), snapshots(parallel[0])
+    if len(ones) != len(manys) or not ones:
+        sys.exit(f"FAILED: {len(ones)} snapshots on 1 rank, {len(manys)} on {ranks}")
+    scale = max(np.abs(s["pressure"]).max() for s in ones)
+    worst = {"pressure": 0.0, "coordinates": 0.0, "velocity": 0.0}
+    for one, many in zip(ones, manys):
+        if not (np.array_equal(one["id"], many["id"]) and np.array_equal(one["kind"], many["kind"])):
+            failures.append("particle ids or kinds differ")
+        for name in worst:
+            worst[name] = max(worst[name], np.abs(one[name] - many[name]).max())
     probes_one = np.loadtxt(os.path.join(serial, "probes.csv"), delimiter=",", skiprows=1, ndmin=2)
     probes_many = np.loadtxt(os.path.join(parallel[0], "probes.csv"), delimiter=",", skiprows=1, ndmin=2)
     probe_difference = np.abs(probes_one - probes_many).max()
-    print(f"1 vs {ranks} ranks: max |dp| = {pressure_difference:.3e} Pa (max p {scale:.1f} Pa), "
-          f"max |dr| = {position_difference:.3e} m, max probe difference {probe_difference:.3e} Pa")
-    failures = []
-    if not pressure_difference <= 1e-6 * scale:
-        failures.append("pressures differ by more than 1e-6 of the largest pressure")
-    if not position_difference <= 1e-9:
-        failures.append("positions differ by more than 1e-9 m")
-    if not probe_difference <= 1e-6 * scale:
-        failures.append("probe values differ by more than 1e-6 of the largest pressure")
+    with open(os.path.join(parallel[0], "summary.json")) as f:
+        distribution = json.load(f)["distribution"]
+    print(f"1 vs {ranks} ranks over {len(ones)} snapshots: max |dp| = {worst['pressure']:.3e} Pa "
+          f"(max p {scale:.1f} Pa, relative {worst['pressure'] / scale:.2e}), max |dr| = {worst['coordinates']:.3e} m, "
+          f"max |du| = {worst['velocity']:.3e} m/s, max probe difference {probe_difference:.3e} Pa; "
+          f"{distribution['migrated particles']} migrations, {distribution['rebalances']} rebalances")
+    if not worst["pressure"] <= pressure_tolerance * scale:
+        failures.append(f"pressures differ by more than {pressure_tolerance} of the largest pressure")
+    if not worst["coordinates"] <= position_tolerance:
+        failures.append(f"positions differ by more than {position_tolerance} m")
+    if not probe_difference <= pressure_tolerance * scale:
+        failures.append(f"probe values differ by more than {pressure_tolerance} of the largest pressure")
+    if distribution["migrated particles"] < min_migrated:
+        failures.append(f"only {distribution['migrated particles']} migrations (the case must exercise >= {min_migrated})")
 
     files_a = sorted(glob.glob(os.path.join(parallel[0], "snapshots", "*.h5"))) + [os.path.join(parallel[0], "probes.csv")]
     for a in files_a:

@@ -1,5 +1,6 @@
-# Tests of the io layer: round trips through the writers' own formats (test_io), and checks that
-# independent readers (ParaView, Python's json) accept the files a sample program writes.
+# Tests of the io layer: round trips through the writers' own formats (test_io), the collective
+# snapshot writer on 3 ranks (test_io_mpi_np3), and checks that independent readers (ParaView,
+# Python's json) accept the files a sample program writes.
 
 trimps_add_gtest(test_io
   SOURCES SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp
@@ -8,7 +9,20 @@ trimps_add_gtest(test_io
 # Warnings on this folder's sources only: the shared TestMain.cpp includes OpenMPI's C++ bindings,
 # which warn under -Wextra.
 set_source_files_properties(SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp
+                            SnapshotWriterMpiTest.cpp
                             PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+
+# Collective writes of blocks split across 3 ranks against one rank's write of everything, and the
+# errors every rank must throw alike. A bug there shows as a hang, hence the short timeout. The
+# files go under the build tree (removed by each test first), where they can be inspected.
+trimps_add_gtest(test_io_mpi
+  SOURCES SnapshotWriterMpiTest.cpp
+  LIBS trimps_io
+  RANKS 3
+  LABELS io
+  TIMEOUT 120)
+target_compile_definitions(test_io_mpi PRIVATE
+  TRIMPS_IO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/snapshot_mpi_output")
 
 add_executable(write_io_samples WriteIoSamples.cpp)
 target_link_libraries(write_io_samples PRIVATE trimps_io)

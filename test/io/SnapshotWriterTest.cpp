@@ -19,12 +19,22 @@
 #include <thread>
 #include <vector>
 
+#include <Teuchos_DefaultComm.hpp>
+
+#include "SnapshotFileReader.hpp"
 #include "trimps/io/SnapshotWriter.hpp"
 #include "trimps/particles/ParticleSet.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using trimps_test::bitsOf;
+using trimps_test::readDataset;
+using trimps_test::readTimeAttribute;
+
+//! These tests run on one rank: the program's whole communicator is that rank (the collective
+//! behaviour is tested on several ranks in SnapshotWriterMpiTest.cpp).
+Teuchos::RCP<const Teuchos::Comm<int>> comm() { return Teuchos::DefaultComm<int>::getComm(); }
 
 //! A fresh directory per test, removed afterwards unless the test failed (to inspect its files).
 class SnapshotWriterTest : public ::testing::Test {
@@ -39,12 +49,6 @@ class SnapshotWriterTest : public ::testing::Test {
   }
   fs::path directory_;
 };
-
-std::uint64_t bitsOf(double value) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &value, sizeof(bits));
-  return bits;
-}
 
 //! n particles with ids 10, 20, ..., 10 n in zigzag order (largest, smallest, second largest, ...) and
 //! values that a lossy write would alter: thirds, subnormals, a negative zero and a NaN.
@@ -82,56 +86,6 @@ std::vector<int> rowsById(const trimps::HostParticles& p) {
   for (int i = 0; i < p.size(); ++i) rows[i] = i;
   std::sort(rows.begin(), rows.end(), [&](int a, int b) { return p.globalId(a) < p.globalId(b); });
   return rows;
-}
-
-//! One dataset of a snapshot, with its shape and stored type.
-template <class Value>
-struct Dataset {
-  std::vector<hsize_t> dims;
-  bool fileTypeMatches = false;
-  std::vector<Value> values;
-};
-
-template <class Value>
-Dataset<Value> readDataset(const std::string& path, const char* name, hid_t expectedFileType,
-                           hid_t memoryType) {
-  Dataset<Value> result;
-  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  EXPECT_GE(file, 0) << path;
-  if (file < 0) return result;
-  const hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
-  EXPECT_GE(dataset, 0) << path << ":" << name;
-  if (dataset >= 0) {
-    const hid_t type = H5Dget_type(dataset);
-    result.fileTypeMatches = H5Tequal(type, expectedFileType) > 0;
-    H5Tclose(type);
-    const hid_t space = H5Dget_space(dataset);
-    result.dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
-    H5Sget_simple_extent_dims(space, result.dims.data(), nullptr);
-    result.values.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-    H5Sclose(space);
-    if (!result.values.empty()) {
-      EXPECT_GE(H5Dread(dataset, memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, result.values.data()), 0);
-    }
-    H5Dclose(dataset);
-  }
-  H5Fclose(file);
-  return result;
-}
-
-double readTimeAttribute(const std::string& path) {
-  double time = std::numeric_limits<double>::quiet_NaN();
-  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  EXPECT_GE(file, 0) << path;
-  if (file < 0) return time;
-  const hid_t attribute = H5Aopen(file, "time", H5P_DEFAULT);
-  EXPECT_GE(attribute, 0) << path;
-  if (attribute >= 0) {
-    EXPECT_GE(H5Aread(attribute, H5T_NATIVE_DOUBLE, &time), 0);
-    H5Aclose(attribute);
-  }
-  H5Fclose(file);
-  return time;
 }
 
 std::string readText(const fs::path& path) {
@@ -198,7 +152,7 @@ void expectSnapshotMatches(const std::string& path, const trimps::HostParticles&
 TEST_F(SnapshotWriterTest, RoundTripsEveryDatasetBitForBitSortedById) {
   const trimps::HostParticles first = makeParticles(7, 0), second = makeParticles(8, 1);
   const double firstTime = 0.0, secondTime = 1.0 / 3.0;
-  trimps::SnapshotWriter writer(directory_.string());
+  trimps::SnapshotWriter writer(directory_.string(), comm());
   EXPECT_EQ(writer.snapshotCount(), 0);
   writer.write(first, firstTime);
   writer.write(second, secondTime);
@@ -211,7 +165,7 @@ TEST_F(SnapshotWriterTest, RoundTripsEveryDatasetBitForBitSortedById) {
 
 TEST_F(SnapshotWriterTest, XdmfListsEverySnapshotWithRelativePathsAndExactTimes) {
   const double times[] = {0.1, 2.5e-3 / 3.0};
-  trimps::SnapshotWriter writer(directory_.string());
+  trimps::SnapshotWriter writer(directory_.string(), comm());
   EXPECT_EQ(writer.xdmfPath(), (directory_ / "particles.xdmf").string());
 
   writer.write(makeParticles(5, 0), times[0]);
@@ -243,11 +197,11 @@ TEST_F(SnapshotWriterTest, XdmfListsEverySnapshotWithRelativePathsAndExactTimes)
 
 TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
   const trimps::HostParticles particles = makeParticles(11, 0);
-  trimps::SnapshotWriter first((directory_ / "first").string());
+  trimps::SnapshotWriter first((directory_ / "first").string(), comm());
   first.write(particles, 0.25);
   // HDF5 object headers record times to the second; a later write must still match.
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  trimps::SnapshotWriter second((directory_ / "second").string());
+  trimps::SnapshotWriter second((directory_ / "second").string(), comm());
   second.write(particles, 0.25);
 
   const std::string firstBytes = readText(first.snapshotPath(0)),
@@ -258,7 +212,7 @@ TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
 }
 
 TEST_F(SnapshotWriterTest, WritesAnEmptyParticleSet) {
-  trimps::SnapshotWriter writer(directory_.string());
+  trimps::SnapshotWriter writer(directory_.string(), comm());
   writer.write(makeParticles(1, 0), 0.0);
   trimps::HostParticles empty;
   empty.position = trimps::VectorView::HostMirror("position", 0);
@@ -277,7 +231,7 @@ TEST_F(SnapshotWriterTest, WritesAnEmptyParticleSet) {
 }
 
 TEST_F(SnapshotWriterTest, RefusesANonFiniteTime) {
-  trimps::SnapshotWriter writer(directory_.string());
+  trimps::SnapshotWriter writer(directory_.string(), comm());
   EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::quiet_NaN()),
                std::invalid_argument);
   EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::infinity()),
@@ -286,9 +240,13 @@ TEST_F(SnapshotWriterTest, RefusesANonFiniteTime) {
   EXPECT_FALSE(fs::exists(writer.snapshotPath(0)));
 }
 
+TEST_F(SnapshotWriterTest, RefusesANullCommunicator) {
+  EXPECT_THROW(trimps::SnapshotWriter(directory_.string(), Teuchos::null), std::invalid_argument);
+}
+
 TEST_F(SnapshotWriterTest, CreatesMissingParentDirectories) {
   const fs::path nested = directory_ / "a" / "b" / "run";
-  trimps::SnapshotWriter writer(nested.string());
+  trimps::SnapshotWriter writer(nested.string(), comm());
   EXPECT_TRUE(fs::is_directory(nested / "snapshots"));
 }
 
@@ -297,7 +255,7 @@ TEST_F(SnapshotWriterTest, ConstructorNamesADirectoryItCannotCreate) {
   const fs::path blocker = directory_ / "file";
   std::ofstream(blocker) << "not a directory";
   try {
-    trimps::SnapshotWriter writer(blocker.string());
+    trimps::SnapshotWriter writer(blocker.string(), comm());
     FAIL() << "expected std::runtime_error";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find(blocker.string()), std::string::npos) << error.what();
@@ -305,7 +263,7 @@ TEST_F(SnapshotWriterTest, ConstructorNamesADirectoryItCannotCreate) {
 }
 
 TEST_F(SnapshotWriterTest, WriteFailureNamesTheFileAndTheHdf5Call) {
-  trimps::SnapshotWriter writer(directory_.string());
+  trimps::SnapshotWriter writer(directory_.string(), comm());
   fs::remove_all(directory_ / "snapshots");
   // The failure is expected: keep HDF5's error stack out of the test log.
   H5E_auto2_t printer = nullptr;

@@ -5,6 +5,9 @@
 //!   <run-directory>: snapshots and particles.xdmf, plus expected.json describing what they hold.
 //!   <json-path>: a JSON document exercising escaping, nesting and non-finite numbers.
 #include <Kokkos_Core.hpp>
+#include <Teuchos_DefaultComm.hpp>
+#include <mpi.h>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -58,7 +61,8 @@ trimps::HostParticles makeSample(int snapshot) {
 }
 
 void writeSnapshotSample(const std::string& runDirectory) {
-  trimps::SnapshotWriter writer(runDirectory);
+  // One process: the program's whole communicator is this rank, which writes every particle.
+  trimps::SnapshotWriter writer(runDirectory, Teuchos::DefaultComm<int>::getComm());
   trimps::JsonValue snapshots = trimps::JsonValue::array();
   for (int s = 0; s < static_cast<int>(sampleTimes.size()); ++s) {
     writer.write(makeSample(s), sampleTimes[s]);
@@ -133,13 +137,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s <run-directory> <json-path>\n", argv[0]);
     return 2;
   }
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  try {
-    writeSnapshotSample(argv[1]);
-    writeJsonSample(argv[2]);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "write_io_samples: %s\n", error.what());
-    return 1;
+  // The snapshot writer writes through MPI-IO, as in the trimps program.
+  MPI_Init(&argc, &argv);
+  int status = 0;
+  {
+    Kokkos::ScopeGuard kokkos(argc, argv);
+    try {
+      writeSnapshotSample(argv[1]);
+      writeJsonSample(argv[2]);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "write_io_samples: %s\n", error.what());
+      status = 1;
+    }
   }
-  return 0;
+  MPI_Finalize();
+  return status;
 }

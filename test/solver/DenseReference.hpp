@@ -3,7 +3,7 @@
 //! built straight from the operator definition in PoissonMatrix.hpp / METHOD.md step 4 by a
 //! brute-force pair loop (no cell list, no Tpetra), the isolated-cluster rule by breadth-first
 //! search, Cholesky factorisation and solve, and a gather of a distributed Tpetra matrix into a
-//! dense array so the two can be compared entry by entry.
+//! dense array (by particle global id) so the two can be compared entry by entry.
 #pragma once
 
 #include <Teuchos_CommHelpers.hpp>
@@ -18,8 +18,9 @@
 
 namespace trimps::testing {
 
-//! Row-major dense n x n matrix and right-hand side over the unknowns (fluid and wall particles
-//! numbered in particle order, as PoissonMatrix.hpp documents).
+//! Row-major dense n x n matrix and right-hand side over the unknowns: the fluid and wall
+//! particles numbered in particle (== global id) order. The distributed system numbers its rows its
+//! own way; gatherDense and friends translate through the particle of each local row and column.
 struct DenseSystem {
   int n = 0;
   std::vector<double> matrix, rhs;
@@ -166,34 +167,88 @@ inline double inverseNorm(const std::vector<double>& l, int n, int iterations = 
   return estimate;
 }
 
-//! Every rank's owned rows of a distributed matrix, gathered (summed) into a dense n x n array on
-//! every rank; entriesPerRow receives each row's stored entry count.
-inline std::vector<double> gatherDense(const CrsMatrix& a, int n, const Comm& comm, std::vector<int>& entriesPerRow) {
-  std::vector<double> local(static_cast<size_t>(n) * n, 0.0), global(local.size(), 0.0);
-  std::vector<int> localCount(n, 0);
-  entriesPerRow.assign(n, 0);
+//! The particle (global id) of each local row and each local column of a distributed system:
+//! what lets the tests compare it with the reference whatever global numbering the rows use.
+struct UnknownParticles {
+  std::vector<long long> row, column;
+};
+
+//! A distributed matrix gathered into a dense array over the reference's unknowns.
+struct GatheredMatrix {
+  std::vector<double> dense;       //!< n x n, row-major, indexed like DenseSystem (unknown numbers)
+  std::vector<int> entriesPerRow;  //!< stored entries of each row (by unknown number)
+  std::vector<int> rowCopies;      //!< how many ranks own each row (1 for a proper row map)
+  long long strayEntries = 0;      //!< rows or columns that are not a pressure particle's
+  double at(int n, int i, int j) const { return dense[static_cast<size_t>(i) * n + j]; }
+};
+
+//! Collective: every rank's owned rows of a distributed matrix, gathered (summed) into a dense
+//! array over the unknown numbers of reference, on every rank. Rows and columns are translated to
+//! particles through their local indices (particles), so this is independent of the global
+//! numbering; that the global indices agree across ranks is checked separately (and by apply()).
+inline GatheredMatrix gatherDense(const CrsMatrix& a, const UnknownParticles& particles, const DenseSystem& reference,
+                                  const Comm& comm) {
+  const int n = reference.n;
+  const long long numParticles = static_cast<long long>(reference.unknownOfParticle.size());
+  auto unknownOf = [&](long long g) { return g >= 0 && g < numParticles ? reference.unknownOfParticle[g] : -1; };
+  GatheredMatrix out;
+  std::vector<double> local(static_cast<size_t>(n) * n, 0.0);
+  std::vector<int> localCount(n, 0), localCopies(n, 0);
+  long long stray = 0;
+  out.dense.assign(local.size(), 0.0);
+  out.entriesPerRow.assign(n, 0);
+  out.rowCopies.assign(n, 0);
   const size_t maxEntries = a.getNodeMaxNumRowEntries();
-  CrsMatrix::nonconst_global_inds_host_view_type indices("indices", maxEntries);
+  CrsMatrix::nonconst_local_inds_host_view_type indices("indices", maxEntries);
   CrsMatrix::nonconst_values_host_view_type values("values", maxEntries);
-  const auto rowMap = a.getRowMap();
-  for (size_t row = 0; row < rowMap->getNodeNumElements(); ++row) {
-    const GlobalOrdinal g = rowMap->getGlobalElement(static_cast<LocalOrdinal>(row));
-    size_t count = 0;
-    a.getGlobalRowCopy(g, indices, values, count);
-    localCount[g] = static_cast<int>(count);
-    for (size_t k = 0; k < count; ++k) local[static_cast<size_t>(g) * n + indices(k)] += values(k);
+  const size_t numRows = a.getRowMap()->getNodeNumElements();
+  if (numRows != particles.row.size() || a.getColMap()->getNodeNumElements() != particles.column.size()) {
+    stray = 1;  // the bookkeeping does not describe this matrix
+  } else {
+    for (size_t row = 0; row < numRows; ++row) {
+      const int u = unknownOf(particles.row[row]);
+      size_t count = 0;
+      a.getLocalRowCopy(static_cast<LocalOrdinal>(row), indices, values, count);
+      if (u < 0) {
+        stray += static_cast<long long>(count);
+        continue;
+      }
+      localCount[u] += static_cast<int>(count);
+      ++localCopies[u];
+      for (size_t k = 0; k < count; ++k) {
+        const int v = unknownOf(particles.column[indices(k)]);
+        if (v < 0) ++stray;
+        else local[static_cast<size_t>(u) * n + v] += values(k);
+      }
+    }
   }
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(local.size()), local.data(), global.data());
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, n, localCount.data(), entriesPerRow.data());
-  return global;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(local.size()), local.data(), out.dense.data());
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, n, localCount.data(), out.entriesPerRow.data());
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, n, localCopies.data(), out.rowCopies.data());
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 1, &stray, &out.strayEntries);
+  return out;
 }
 
-//! A vector on map whose entry for global index g is values[g] (values replicated on every rank).
-inline Teuchos::RCP<Vector> distribute(const Teuchos::RCP<const Map>& map, const std::vector<double>& values) {
+//! A vector on map (local row k = particle particles.row[k]) holding the reference-ordered values
+//! (replicated on every rank).
+inline Teuchos::RCP<Vector> distribute(const Teuchos::RCP<const Map>& map, const UnknownParticles& particles,
+                                       const DenseSystem& reference, const std::vector<double>& values) {
   auto v = Teuchos::rcp(new Vector(map));
   auto h = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t k = 0; k < map->getNodeNumElements(); ++k) h(k, 0) = values[map->getGlobalElement(static_cast<LocalOrdinal>(k))];
+  for (size_t k = 0; k < map->getNodeNumElements(); ++k) h(k, 0) = values[reference.unknownOfParticle[particles.row[k]]];
   return v;
+}
+
+//! Collective: a distributed vector (local row k = particle particles.row[k]) gathered into the
+//! reference's unknown order on every rank.
+inline std::vector<double> gatherVector(const Vector& v, const UnknownParticles& particles, const DenseSystem& reference,
+                                        const Comm& comm) {
+  std::vector<double> local(reference.n, 0.0), global(reference.n, 0.0);
+  auto h = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t k = 0; k < v.getMap()->getNodeNumElements(); ++k)
+    local[reference.unknownOfParticle[particles.row[k]]] += h(k, 0);
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, reference.n, local.data(), global.data());
+  return global;
 }
 
 }  // namespace trimps::testing

@@ -1,7 +1,8 @@
 //! \file PressureSignTest.cpp
 //! The sign of the whole PPE chain: a compressed block of fluid must get a positive pressure with
 //! its maximum in the middle. Number density -> free surface (detectFreeSurface) -> source (HS or
-//! MPS) -> PoissonSystem::assemble -> PressureSolver::solve with the default parameters.
+//! MPS) -> PoissonSystem::assemble -> PressureSolver::solve with the default parameters, on the
+//! block distributed over 1, 2 or 3 ranks by DistributedParticles.
 //!
 //! Why positive: the assembled matrix is -<lap> with Dirichlet rows, an M-matrix (positive
 //! diagonal, non-positive off-diagonals, weakly diagonally dominant, strictly on rows next to the
@@ -37,12 +38,17 @@ struct BlockSolution {
   std::vector<int> dirichlet;
   int centre;
   SolveReport report;
+  long long ghostMismatches = 0;  // ghost pressures (all ranks) that differ from their owner's
 };
 
-// A side x side block of fluid particles at spacing a l0 (n0 from l0), moving with u.
+// A side x side block of fluid particles at spacing a l0 (n0 from l0), moving with u, built on
+// every rank, then distributed over all ranks and taken through the PPE chain as the time stepper
+// does: number density and free surface of the owned particles, the flags refreshed on the ghosts,
+// source, assembly, solve, scatter. The pressure and Dirichlet flags are gathered by global id.
 BlockSolution solveBlock(SourceModel model, double a, double compressionRate) {
   const double l0 = 0.004, dt = 1e-3;
   const int side = kSide;
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
   BlockSolution out;
   out.cloud.addBlock(side, side, a * l0, 0.0, 0.0, kFluid);
   out.centre = (side / 2) * side + side / 2;
@@ -52,28 +58,42 @@ BlockSolution solveBlock(SourceModel model, double a, double compressionRate) {
     out.cloud.v[i] = -compressionRate * (out.cloud.y[i] - yc);
   }
   const MpsParameters parameters = standardParameters(l0);
-  ParticleSet p = toParticles(out.cloud);
+  DistributedParticles distributed(toParticles(out.cloud), comm, distributionOptions(parameters));
+  ParticleSet& p = distributed.particles();
+  const Halo& halo = distributed.halo();
+  const std::pair<int, int> owned(0, p.numOwned);
   CellList list;
-  list.build(p.position, parameters.largestRadius());
+  list.build(p.position, parameters.largestRadius(), p.numOwned, p.globalId);
   computeNumberDensity(list, parameters.numberDensityKernel.radius, p.numberDensity);
-  detectFreeSurface(p.numberDensity, p.kind, parameters.numberDensityKernel.numberDensity,
-                    parameters.freeSurfaceThreshold, p.freeSurface);
-  ScalarView source("source", out.cloud.size()), work("work", out.cloud.size());
+  detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),
+                    parameters.numberDensityKernel.numberDensity, parameters.freeSurfaceThreshold,
+                    Kokkos::subview(p.freeSurface, owned));
+  halo.refresh(p.freeSurface);
+  ScalarView source("source", p.size()), work("work", p.size());
   poissonSource(model, parameters, dt, list, p.numberDensity, p.velocity, p.kind, work, source);
-  PoissonSystem system(p.kind, Teuchos::DefaultComm<int>::getComm());
-  system.assemble(list, p.kind, p.freeSurface, source, parameters, dt);
+  PoissonSystem system(comm);
+  system.assemble(list, p, halo, source, parameters, dt);
   EXPECT_GT(system.numUnknowns(), defaultMueLuParameters().get<int>("coarse: max size"));
   PressureSolver solver(defaultBelosParameters(), defaultMueLuParameters());
   out.report = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   system.scatterSolution(p.pressure);
-  out.pressure = toHost(p.pressure);
-  out.dirichlet = toHost(system.dirichlet());
+  LocalScene l;  // only for the gathers by global id
+  l.particles = p;
+  l.ids = globalIdsOf(p);
+  l.numOwned = p.numOwned;
+  const std::vector<double> pressure = toHost(p.pressure);
+  out.pressure = gatherOwned(*comm, l, pressure, out.cloud.size());
+  out.dirichlet = gatherOwned(*comm, l, toHost(system.dirichlet()), out.cloud.size());
+  long long mismatches = 0;
+  for (int i = p.numOwned; i < p.size(); ++i) mismatches += pressure[i] != out.pressure[l.ids[i]];
+  out.ghostMismatches = globalSum(*comm, mismatches);
   return out;
 }
 
 void expectPositiveWithCentralMaximum(const BlockSolution& s) {
   ASSERT_TRUE(s.report.converged);
   EXPECT_LE(s.report.relativeResidual, 1e-8);
+  EXPECT_EQ(s.ghostMismatches, 0);
   int argmax = 0, interior = 0;
   for (int i = 0; i < s.cloud.size(); ++i) {
     if (s.pressure[i] > s.pressure[argmax]) argmax = i;

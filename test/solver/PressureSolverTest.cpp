@@ -1,7 +1,9 @@
 //! \file PressureSolverTest.cpp
 //! PressureSolver (Belos CG + MueLu) on the assembled tank system: convergence to the Belos
 //! tolerance, the reported true residual, agreement with a dense direct solve and with a solve on
-//! a single rank (MPI_COMM_SELF) whatever the number of ranks, and parameter validation.
+//! a single rank (MPI_COMM_SELF) whatever the number of ranks, and parameter validation. On 2 and
+//! 3 ranks the tank is distributed by DistributedParticles (TankScene.hpp); solutions are gathered
+//! by particle global id and compared with the replicated dense reference.
 //!
 //! The tank has 157 unknowns, fewer than the default "coarse: max size", so with the default
 //! MueLu list the hierarchy would have a single level and the "preconditioner" would be the coarse
@@ -16,6 +18,7 @@
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <iostream>
@@ -37,7 +40,8 @@ Teuchos::RCP<const Comm> selfComm() { return Teuchos::rcp(new Teuchos::MpiComm<i
 
 struct Solved {
   SolveReport report;
-  std::vector<double> pressure;  // per particle, replicated
+  std::vector<double> pressure;  // per particle (global id), gathered from the owners, on every rank
+  long long ghostMismatches = 0; // ghosts (all ranks) whose scattered pressure differs from the owner's
 };
 
 // The default MueLu list with a small coarse size, so that the tank gets a multilevel hierarchy.
@@ -47,19 +51,35 @@ Teuchos::ParameterList multilevelMueLuParameters() {
   return muelu;
 }
 
+//! Collective over comm: the scattered local pressures of l (owned and ghost) gathered by global id,
+//! and the count of ghost values that differ (bit for bit) from their owner's.
+Solved gatherSolution(const Comm& comm, const LocalScene& l, const ScalarView& pressure, int globalCount) {
+  Solved s;
+  const std::vector<double> local = toHost(pressure);
+  s.pressure = gatherOwned(comm, l, local, globalCount);
+  long long mismatches = 0;
+  for (int i = l.numOwned; i < l.particles.size(); ++i) mismatches += local[i] != s.pressure[l.ids[i]];
+  s.ghostMismatches = globalSum(comm, mismatches);
+  return s;
+}
+
+//! Assembles and solves the scene: distributed over comm by DistributedParticles, or, with
+//! distributed = false (comm must then have one rank), as it is with the trivial halo.
 Solved solveTank(const TankScene& scene, const Teuchos::RCP<const Comm>& comm, double tolerance,
-                 const Teuchos::ParameterList& muelu = multilevelMueLuParameters()) {
-  PoissonSystem system(scene.particles.kind, comm);
-  system.assemble(scene.list, scene.particles.kind, scene.freeSurfaceView, scene.sourceView, scene.parameters, scene.dt);
+                 const Teuchos::ParameterList& muelu = multilevelMueLuParameters(), bool distributed = true) {
+  const LocalScene l = distributed ? distributeScene(scene, comm) : undistributedScene(scene, comm);
+  PoissonSystem system(comm);
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   Teuchos::ParameterList belos = defaultBelosParameters();
   belos.set("Convergence Tolerance", tolerance);
   PressureSolver solver(belos, muelu);
   system.solution()->putScalar(0.0);
-  Solved s;
-  s.report = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
-  ScalarView pressure("pressure", scene.cloud.size());
+  const SolveReport report = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  ScalarView pressure("pressure", l.particles.size());
+  Kokkos::deep_copy(pressure, -1.0);
   system.scatterSolution(pressure);
-  s.pressure = toHost(pressure);
+  Solved s = gatherSolution(*comm, l, pressure, scene.cloud.size());
+  s.report = report;
   return s;
 }
 
@@ -94,6 +114,7 @@ TEST(PressureSolver, SolvesToTheBelosToleranceWithTheReportedTrueResidual) {
     EXPECT_GE(s.report.setupSeconds, 0.0);
     EXPECT_GE(s.report.solveSeconds, 0.0);
     EXPECT_TRUE(s.report.breakdown.empty()) << s.report.breakdown;
+    EXPECT_EQ(s.ghostMismatches, 0);
     if (worldComm()->getRank() == 0)
       std::cout << "tolerance " << tolerance << ": " << s.report.iterations << " iterations, reported residual "
               << s.report.relativeResidual << ", recomputed " << mine << "\n";
@@ -135,9 +156,10 @@ TEST(PressureSolver, AgreesWithDenseDirectSolveOnAnyRankCount) {
   for (int i : scene.droplet) EXPECT_EQ(s.pressure[i], 0.0);
 }
 
-//! The same system solved on MPI_COMM_SELF (one rank, each rank on its own) and on all ranks agrees
-//! to the bound both tolerances imply, (||r_world|| + ||r_self||) ||A^{-1}|| x 2 (see above); and
-//! every rank holds the same scattered pressure bit for bit (they are one replicated vector).
+//! The same system solved on MPI_COMM_SELF (one rank, each rank on its own, the scene undistributed
+//! with the trivial halo) and distributed on all ranks agrees to the bound both tolerances imply,
+//! (||r_world|| + ||r_self||) ||A^{-1}|| x 2 (see above); and every ghost copy holds its owner's
+//! scattered pressure bit for bit (the ghost values come through the column importer).
 TEST(PressureSolver, DistributedSolveMatchesSingleRankSolve) {
   const TankScene scene = makeTankScene();
   const DenseSystem dense = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
@@ -145,7 +167,7 @@ TEST(PressureSolver, DistributedSolveMatchesSingleRankSolve) {
   ASSERT_TRUE(cholesky(factor, dense.n));
   const double inverse = inverseNorm(factor, dense.n);
   const Solved world = solveTank(scene, worldComm(), 1e-10);
-  const Solved self = solveTank(scene, selfComm(), 1e-12);
+  const Solved self = solveTank(scene, selfComm(), 1e-12, multilevelMueLuParameters(), false);
   ASSERT_TRUE(world.report.converged);
   ASSERT_TRUE(self.report.converged);
   EXPECT_GT(world.report.iterations, 1);  // a real multigrid-preconditioned CG, not a direct solve
@@ -156,9 +178,11 @@ TEST(PressureSolver, DistributedSolveMatchesSingleRankSolve) {
                        1e-13 * norm2(xs);
   EXPECT_LE(norm2(difference), bound);
 
-  std::vector<double> rootCopy = world.pressure;
-  Teuchos::broadcast(*worldComm(), 0, static_cast<int>(rootCopy.size()), rootCopy.data());
-  EXPECT_EQ(rootCopy, world.pressure);
+  EXPECT_EQ(world.ghostMismatches, 0);
+  if (worldComm()->getSize() > 1) {  // the ghosts exist and carry solved values
+    const LocalScene l = distributeScene(scene, worldComm());
+    EXPECT_GT(globalSum(*worldComm(), static_cast<long long>(l.particles.numGhosts())), 0);
+  }
 }
 
 //! The default parameters on the small tank (157 unknowns <= the default "coarse: max size", so the
@@ -175,6 +199,13 @@ TEST(PressureSolver, DistributedSolveMatchesSingleRankSolve) {
 //! guard, repartitioning the coarse level onto one rank from "repartition: start level" 1, never
 //! applied when the fine level was itself the coarse level. PressureSolver::solve now lowers
 //! "coarse: max size" on several ranks for such small systems; this test fails if that goes.
+//!
+//! It also guards the numbering of the rows: with gaps in the global row indices (as the particle
+//! global ids of the fluid and wall particles have), MueLu's Amesos2Smoother sets KLU2's
+//! "IsContiguous" = false, and that path of Amesos2 KLU2 returns a wrong solution in this Trilinos
+//! build (measured: 100 x 100 tridiagonal matrix on one rank, relative residual 0.50 with
+//! IsContiguous = false, 3e-16 without; the tank numbered by particle id on one rank: 500
+//! iterations, relative residual 0.2156). PoissonSystem numbers its rows contiguously for this.
 TEST(PressureSolver, DefaultParametersSolveSmallSystems) {
   const TankScene scene = makeTankScene();
   const DenseSystem dense = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
@@ -195,9 +226,10 @@ TEST(PressureSolver, DefaultParametersSolveSmallSystems) {
 //! ||b|| would otherwise divide by zero).
 TEST(PressureSolver, ZeroRightHandSideGivesZero) {
   TankScene scene = makeTankScene();
-  Kokkos::deep_copy(scene.sourceView, 0.0);
-  PoissonSystem system(scene.particles.kind, worldComm());
-  system.assemble(scene.list, scene.particles.kind, scene.freeSurfaceView, scene.sourceView, scene.parameters, scene.dt);
+  std::fill(scene.source.begin(), scene.source.end(), 0.0);
+  const LocalScene l = distributeScene(scene, worldComm());
+  PoissonSystem system(worldComm());
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.solution()->putScalar(3.0);
   PressureSolver solver(defaultBelosParameters(), multilevelMueLuParameters());
   const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
@@ -284,25 +316,52 @@ TEST(PressureSolver, ValidationChecksTypesAndNormalizesIntegers) {
   EXPECT_EQ(belos.get<double>("Convergence Tolerance"), 1.0);
 }
 
+// ||x - x*|| against the dense direct solution x* of d, and the bound the residual of x implies
+// (see AgreesWithDenseDirectSolveOnAnyRankCount).
+struct ErrorAndBound {
+  double error = 0.0, bound = 0.0, exact = 0.0;
+};
+ErrorAndBound errorAgainstDense(const DenseSystem& d, const std::vector<double>& perParticle) {
+  std::vector<double> factor = d.matrix;
+  ErrorAndBound e;
+  if (!cholesky(factor, d.n)) {
+    e.error = INFINITY;
+    return e;
+  }
+  const std::vector<double> exact = choleskySolve(factor, d.n, d.rhs);
+  const std::vector<double> x = unknownsOf(d, perParticle);
+  std::vector<double> residual = multiply(d, x), error(d.n);
+  for (int i = 0; i < d.n; ++i) {
+    residual[i] = d.rhs[i] - residual[i];
+    error[i] = x[i] - exact[i];
+  }
+  e.error = norm2(error);
+  e.exact = norm2(exact);
+  e.bound = 2.0 * inverseNorm(factor, d.n) * norm2(residual) + 1e-12 * e.exact;
+  return e;
+}
+
 //! One PressureSolver reused for a second, different system (the time-stepping pattern: same
-//! PoissonSystem and coordinates object, particles moved, matrix re-assembled, hierarchy set up
-//! again through the persistent objects) solves the second system as accurately as a fresh one:
-//! within the same residual-based bound as AgreesWithDenseDirectSolveOnAnyRankCount, against the
-//! dense direct solution of the moved configuration. The two matrices differ by far more than the
-//! solver tolerance (checked), so a stale preconditioner or operator would show.
+//! PoissonSystem, owned particles moved, ghosts refreshed through the halo, particles
+//! redistributed, matrix re-assembled, hierarchy set up again through the persistent objects)
+//! solves the second system as accurately as a fresh one: within the same residual-based bound as
+//! AgreesWithDenseDirectSolveOnAnyRankCount, against the dense direct solution of the moved
+//! configuration. The two matrices differ by far more than the solver tolerance (checked), so a
+//! stale preconditioner or operator would show.
 TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
   TankScene scene = makeTankScene();
-  PoissonSystem system(scene.particles.kind, worldComm());
+  LocalScene l = distributeScene(scene, worldComm());
+  PoissonSystem system(worldComm());
   Teuchos::ParameterList belos = defaultBelosParameters();
   belos.set("Convergence Tolerance", 1e-10);
   PressureSolver solver(belos, multilevelMueLuParameters());
-  system.assemble(scene.list, scene.particles.kind, scene.freeSurfaceView, scene.sourceView, scene.parameters, scene.dt);
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.solution()->putScalar(0.0);
   const SolveReport first = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ASSERT_TRUE(first.converged);
   const DenseSystem before = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
 
-  // move the fluid particles (5% of l0, fixed seed) and change the source
+  // move the fluid particles (5% of l0, fixed seed, the same on every rank) and change the source
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> d(-0.05 * scene.parameters.spacing, 0.05 * scene.parameters.spacing);
   std::uniform_real_distribution<double> s(-2.0e4, 2.0e4);
@@ -313,15 +372,32 @@ TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
     }
     if (carriesPressure(scene.cloud.kind[i])) scene.source[i] = s(rng);
   }
-  const ParticleSet moved = toParticles(scene.cloud);
-  Kokkos::deep_copy(scene.particles.position, moved.position);
-  scene.list.build(scene.particles.position, scene.parameters.largestRadius());
-  scene.sourceView = toView(scene.source);
-  system.assemble(scene.list, scene.particles.kind, scene.freeSurfaceView, scene.sourceView, scene.parameters, scene.dt);
-  system.setInitialGuess(ScalarView("zero", scene.cloud.size()));
+  {  // the owners move their particles; the ghosts follow through the halo
+    auto position = Kokkos::create_mirror_view(l.particles.position);
+    Kokkos::deep_copy(position, l.particles.position);
+    for (int i = 0; i < l.numOwned; ++i) {
+      position(i, 0) = scene.cloud.x[l.ids[i]];
+      position(i, 1) = scene.cloud.y[l.ids[i]];
+    }
+    Kokkos::deep_copy(l.particles.position, position);
+    l.halo().refresh(l.particles.position);
+    const auto moved = toHost(l.particles.position);
+    for (int i = 0; i < l.particles.size(); ++i) {
+      EXPECT_EQ(moved[i].x, scene.cloud.x[l.ids[i]]) << l.ids[i];
+      EXPECT_EQ(moved[i].y, scene.cloud.y[l.ids[i]]) << l.ids[i];
+    }
+  }
+  const RedistributionReport redistribution = l.distributed->redistribute();
+  l.particles = l.distributed->particles();
+  setUpLocal(l, scene.parameters, scene.freeSurface, scene.source);
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
+  system.setInitialGuess(ScalarView("zero", l.particles.size()));
   const SolveReport second = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ASSERT_TRUE(second.converged);
   EXPECT_LE(second.relativeResidual, 1e-10);
+  if (worldComm()->getRank() == 0)
+    std::cout << "redistribution: " << redistribution.migrated << " migrated, " << redistribution.ghosts << " ghosts; "
+              << first.iterations << " then " << second.iterations << " iterations\n";
 
   const DenseSystem after = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
   double change = 0.0, size = 0.0;
@@ -331,18 +407,45 @@ TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
   }
   EXPECT_GT(change, 1e-3 * size);
 
-  std::vector<double> factor = after.matrix;
-  ASSERT_TRUE(cholesky(factor, after.n));
-  const std::vector<double> exact = choleskySolve(factor, after.n, after.rhs);
-  ScalarView pressure("pressure", scene.cloud.size());
+  ScalarView pressure("pressure", l.particles.size());
   system.scatterSolution(pressure);
-  const std::vector<double> x = unknownsOf(after, toHost(pressure));
-  std::vector<double> residual = multiply(after, x), error(after.n);
-  for (int i = 0; i < after.n; ++i) {
-    residual[i] = after.rhs[i] - residual[i];
-    error[i] = x[i] - exact[i];
+  const Solved solved = gatherSolution(*worldComm(), l, pressure, scene.cloud.size());
+  EXPECT_EQ(solved.ghostMismatches, 0);
+  const ErrorAndBound e = errorAgainstDense(after, solved.pressure);
+  EXPECT_LE(e.error, e.bound);
+  EXPECT_LT(e.error, 1e-6 * e.exact);
+}
+
+//! The same PressureSolver and PoissonSystem, reused for a system with a different row map (a wider
+//! tank, freshly distributed: different particles, different owners): the solver must notice
+//! the new map (new Belos problem, new coordinates for the repartitioning) and solve the new system
+//! as accurately as a fresh solver would (same bound as above). The multilevel parameters, so that
+//! this checks the change of row map on any rank count (the one-level defaults on small systems are
+//! DefaultParametersSolveSmallSystems's concern). Small, wide, small: the maps change twice.
+TEST(PressureSolver, ReusedSolverSolvesASystemOnANewRowMap) {
+  const TankScene small = makeTankScene();
+  const TankScene wide = makeTankScene(0.0, 777u, 14, 8);
+  Teuchos::ParameterList belos = defaultBelosParameters();
+  belos.set("Convergence Tolerance", 1e-10);
+  PressureSolver solver(belos, multilevelMueLuParameters());
+  PoissonSystem system(worldComm());
+  for (const TankScene* scene : {&small, &wide, &small}) {
+    const LocalScene l = distributeScene(*scene, worldComm());
+    system.assemble(l.list, l.particles, l.halo(), l.source, scene->parameters, scene->dt);
+    system.solution()->putScalar(0.0);
+    const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+    EXPECT_TRUE(r.converged) << scene->cloud.size() << " particles: " << r.iterations << " iterations, residual "
+                             << r.relativeResidual;
+    EXPECT_LE(r.relativeResidual, 1e-10);
+    ScalarView pressure("pressure", l.particles.size());
+    system.scatterSolution(pressure);
+    const Solved solved = gatherSolution(*worldComm(), l, pressure, scene->cloud.size());
+    EXPECT_EQ(solved.ghostMismatches, 0);
+    const DenseSystem dense = referenceSystem(scene->cloud, scene->freeSurface, scene->source, scene->parameters, scene->dt);
+    const ErrorAndBound e = errorAgainstDense(dense, solved.pressure);
+    EXPECT_LE(e.error, e.bound) << scene->cloud.size() << " particles";
+    EXPECT_LT(e.error, 1e-6 * e.exact) << scene->cloud.size() << " particles";
   }
-  EXPECT_LE(norm2(error), 2.0 * inverseNorm(factor, after.n) * norm2(residual) + 1e-12 * norm2(exact));
 }
 
 }  // namespace

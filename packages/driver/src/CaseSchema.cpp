@@ -186,7 +186,24 @@ SectionSpec buildSchema() {
                  boolean("warm start", "true", "start CG from the previous step's pressure")};
   solver.sections = {belos, muelu};
 
-  root.sections = {physics, particles, kernel, surface, collision, pressure, time, geometry, probes, output, solver};
+  SectionSpec distribution = section(
+      "distribution", "How particles are shared among MPI ranks: one box of the plane per rank, from Zoltan2 "
+                      "multi-jagged on weighted particle coordinates. The weights and the threshold matter on several "
+                      "ranks only; the skin's limit on the distance a particle moves in a step applies on any number, "
+                      "so that a case that runs on one rank runs on many.");
+  distribution.keys = {
+      real("halo skin", "1.0",
+           "ghosts reach this far beyond the largest radius [multiples of spacing]; a particle may move at most "
+           "half of it in one step",
+           0.0, true),
+      real("imbalance threshold", "1.1",
+           "repartition when the largest rank's particle weight exceeds the mean by this factor", 1.0),
+      positive("fluid weight", "1.0", "load-balance weight of a fluid particle"),
+      real("wall weight", "1.0", "load-balance weight of a wall particle", 0.0),
+      real("dummy weight", "0.5", "load-balance weight of a dummy particle (no PPE row, no gradient)", 0.0)};
+
+  root.sections = {physics, particles, kernel, surface, collision, pressure, time, geometry, probes, output, solver,
+                   distribution};
   return root;
 }
 

@@ -1,7 +1,9 @@
 //! \file Probes.cpp
 #include "trimps/driver/Probes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <sstream>
 
@@ -23,6 +25,7 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const HostParti
     probe.y = entry.get<double>("y");
     const std::string wanted = entry.get<std::string>("kind");
     double best = std::numeric_limits<double>::infinity();
+    int index = -1;
     for (int i = 0; i < particles.size(); ++i) {
       const int kind = particles.kind(i);
       if (wanted == "fluid" && kind != kindCode(ParticleKind::Fluid)) continue;
@@ -31,7 +34,7 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const HostParti
       if (d < best - 1.0e-12 * l0 || (std::abs(d - best) <= 1.0e-12 * l0 && particles.globalId(i) < probe.globalId)) {
         best = d;
         probe.globalId = particles.globalId(i);
-        probe.index = i;
+        index = i;
       }
     }
     if (!(best <= l0)) {
@@ -41,17 +44,33 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const HostParti
       throw CaseError(msg.str());
     }
     probe.distance = best;
-    probe.particleX = particles.position(probe.index, 0);
-    probe.particleY = particles.position(probe.index, 1);
+    probe.particleX = particles.position(index, 0);
+    probe.particleY = particles.position(index, 1);
     probes.push_back(probe);
   }
   return probes;
 }
 
-std::vector<double> probePressures(const std::vector<Probe>& probes, const HostParticles& particles) {
+std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet& particles, const Comm& comm) {
+  const auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.globalId);
+  const auto pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.pressure);
+  const long long* begin = ids.data();
+  const long long* end = ids.data() + particles.numOwned;
   std::vector<double> values;
   values.reserve(probes.size());
-  for (const auto& p : probes) values.push_back(particles.pressure(p.index));
+  for (const auto& probe : probes) {
+    const long long* at = std::lower_bound(begin, end, probe.globalId);
+    const bool mine = at != end && *at == probe.globalId;
+    // Exactly one rank owns the particle: the sums give its value and the owner count.
+    const double value = globalSum(comm, mine ? pressure(at - begin) : 0.0);
+    const long long owners = globalSum(comm, mine ? 1LL : 0LL);
+    if (owners != 1) {
+      std::ostringstream msg;
+      msg << "probe '" << probe.name << "': particle " << probe.globalId << " is owned by " << owners << " ranks";
+      throw std::runtime_error(msg.str());
+    }
+    values.push_back(value);
+  }
   return values;
 }
 

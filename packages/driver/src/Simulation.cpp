@@ -10,6 +10,7 @@
 
 #include "trimps/driver/CaseError.hpp"
 #include "trimps/driver/CaseSchema.hpp"
+#include "trimps/distribution/Collective.hpp"
 #include "trimps/driver/CaseSetup.hpp"
 #include "trimps/io/ProbeWriter.hpp"
 #include "trimps/io/SnapshotWriter.hpp"
@@ -48,9 +49,22 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
   case_ = validateCase(caseList, options_.caseSource);
   method_ = methodFromName(case_.get<std::string>("method"));
   parameters_ = operatorParameters(case_);
-  particles_ = buildInitialParticles(case_);
-  counts_ = countKinds(particles_);
-  probes_ = chooseProbes(case_, copyToHost(particles_), options_.caseSource);
+  {
+    // Every rank generates the whole case, then keeps its share; the generated set is freed here.
+    const ParticleSet all = buildInitialParticles(case_);
+    counts_ = countKinds(all);
+    probes_ = chooseProbes(case_, copyToHost(all), options_.caseSource);
+    const auto& d = case_.sublist("distribution");
+    DistributionOptions distribution;
+    distribution.haloWidth = parameters_.largestRadius() + d.get<double>("halo skin") * parameters_.spacing;
+    distribution.imbalanceThreshold = d.get<double>("imbalance threshold");
+    distribution.weights.fluid = d.get<double>("fluid weight");
+    distribution.weights.wall = d.get<double>("wall weight");
+    distribution.weights.dummy = d.get<double>("dummy weight");
+    distributed_ = std::make_unique<DistributedParticles>(all, comm_, distribution);
+    statistics_.initialImbalance = statistics_.maxImbalance = statistics_.finalImbalance =
+        loadImbalance(distributed_->particles(), distribution.weights, *comm_);
+  }
   outputDirectory_ = options_.outputDirectory.empty() ? case_.sublist("output").get<std::string>("directory")
                                                       : options_.outputDirectory;
 
@@ -60,16 +74,27 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
   stepOptions.gravityY = case_.sublist("physics").get<double>("gravity");
   stepOptions.kinematicViscosity = case_.sublist("physics").get<double>("kinematic viscosity");
   stepOptions.warmStart = solverList.get<bool>("warm start");
-  stepper_ = std::make_unique<TimeStepper>(particles_, parameters_, method_, stepOptions, *solver_, comm_);
+  stepper_ = std::make_unique<TimeStepper>(*distributed_, parameters_, method_, stepOptions, *solver_);
 }
 
 Simulation::~Simulation() = default;
+
+double Simulation::fluidSpeed() const {
+  const ParticleSet& p = distributed_->particles();
+  const auto owned = std::make_pair(0, p.numOwned);
+  return globalMaximum(*comm_, maximumFluidSpeed(Kokkos::subview(p.velocity, owned, Kokkos::ALL),
+                                                 Kokkos::subview(p.kind, owned)));
+}
+
+std::vector<double> Simulation::probePressures() const {
+  return trimps::probePressures(probes_, distributed_->particles(), *comm_);
+}
 
 double Simulation::nextTimeStep() const {
   const auto& t = case_.sublist("time");
   double dt = t.get<double>("dt");
   if (t.get<std::string>("step control") == "courant") {
-    const double speed = maximumFluidSpeed(particles_.velocity, particles_.kind);
+    const double speed = fluidSpeed();
     if (speed > 0.0) dt = std::min(dt, t.get<double>("courant number") * parameters_.spacing / speed);
     const double nu = case_.sublist("physics").get<double>("kinematic viscosity");
     if (nu > 0.0) dt = std::min(dt, 0.25 * parameters_.spacing * parameters_.spacing / nu);
@@ -89,7 +114,12 @@ StepReport Simulation::step() {
   statistics_.ppeIterationsMax = std::max(statistics_.ppeIterationsMax, report.solve.iterations);
   statistics_.worstRelativeResidual = std::max(statistics_.worstRelativeResidual, report.solve.relativeResidual);
   statistics_.isolatedParticleSteps += report.assembly.isolatedParticles;
-  const double speed = maximumFluidSpeed(particles_.velocity, particles_.kind);
+  statistics_.migratedParticles += report.distribution.migrated;
+  statistics_.rebalances += report.distribution.rebalanced ? 1 : 0;
+  statistics_.ghostParticlesTotal += static_cast<double>(report.distribution.ghosts);
+  statistics_.maxImbalance = std::max(statistics_.maxImbalance, report.distribution.imbalance);
+  statistics_.finalImbalance = report.distribution.imbalance;
+  const double speed = fluidSpeed();
   statistics_.maxCourantNumber = std::max(statistics_.maxCourantNumber, speed * dt / parameters_.spacing);
   if (!report.solve.converged) {
     ++statistics_.ppeFailures;
@@ -138,16 +168,18 @@ RunStatus Simulation::run() {
   std::unique_ptr<ProbeWriter> probeFile;
   auto writeSnapshot = [&] {
     const double t0 = wall();
-    if (writer) snapshots->write(copyToHost(particles_), time_);
+    snapshots->write(distributed_->ownedInGlobalIdOrder(), time_);
     stepper_->phaseTimes().output += wall() - t0;
   };
-  if (writer) {
+  // The directory and the probe file are rank 0's; a failure there is raised on every rank.
+  agreeOnFailure(*comm_, [&] {
+    if (!writer) return;
     std::filesystem::create_directories(outputDirectory_);
-    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_);
     std::vector<std::string> names;
     for (const auto& p : probes_) names.push_back(p.name);
     probeFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/probes.csv", names);
-  }
+  });
+  snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
   stepper_->updateNumberDensity();
   writeSnapshot();
 
@@ -158,8 +190,11 @@ RunStatus Simulation::run() {
     while (time_ < end * (1.0 - 1.0e-12)) {
       report = step();
       const double t0 = wall();
-      if (writer && reached(time_, nextProbe, report.dt)) {
-        probeFile->record(time_, probePressures(probes_, copyToHost(particles_)));
+      if (reached(time_, nextProbe, report.dt)) {
+        const auto values = probePressures();
+        agreeOnFailure(*comm_, [&] {
+          if (writer) probeFile->record(time_, values);
+        });
         while (reached(time_, nextProbe, report.dt)) nextProbe += probeInterval > 0.0 ? probeInterval : report.dt;
       }
       stepper_->phaseTimes().output += wall() - t0;
@@ -182,12 +217,24 @@ RunStatus Simulation::run() {
     }
   }
   statistics_.wallSeconds = wall();
-  if (probeFile) probeFile->flush();
+  try {
+    agreeOnFailure(*comm_, [&] {
+      if (probeFile) probeFile->flush();
+    });
+  } catch (const std::exception& e) {
+    if (writer) std::cerr << "trimps: could not write the probes: " << e.what() << "\n";
+    if (statistics_.failure.empty()) statistics_.failure = e.what();
+  }
   writeSummary();
   return statistics_.status;
 }
 
 void Simulation::writeSummary() const {
+  // Collective first: the largest communication volume of any rank.
+  const CommunicationVolume volume = distributed_->communicationVolume();
+  const long long migrationBytes = globalMaximum(*comm_, volume.migration);
+  const long long ghostBuildBytes = globalMaximum(*comm_, volume.ghostBuild);
+  const long long haloRefreshBytes = globalMaximum(*comm_, volume.haloRefresh);
   if (comm_->getRank() != 0) return;
   const PhaseTimes& phases = stepper_->phaseTimes();
   JsonValue particles = JsonValue::object();
@@ -202,7 +249,8 @@ void Simulation::writeSummary() const {
       .set("worst relative residual", statistics_.worstRelativeResidual)
       .set("failure policy", case_.sublist("solver").get<std::string>("failure policy"));
   JsonValue phaseSeconds = JsonValue::object();
-  phaseSeconds.set("neighbor search", phases.neighborSearch)
+  phaseSeconds.set("distribution", phases.distribution)
+      .set("neighbor search", phases.neighborSearch)
       .set("operators", phases.operators)
       .set("matrix assembly", phases.assembly)
       .set("preconditioner setup", phases.preconditionerSetup)
@@ -221,6 +269,22 @@ void Simulation::writeSummary() const {
       .set("artificial compressibility", parameters_.artificialCompressibility)
       .set("collision", parameters_.collisionEnabled)
       .set("step control", case_.sublist("time").get<std::string>("step control"));
+  const auto& d = distributed_->options();
+  JsonValue distribution = JsonValue::object();
+  distribution.set("ranks", comm_->getSize())
+      .set("halo width", d.haloWidth)
+      .set("imbalance threshold", d.imbalanceThreshold)
+      .set("load imbalance initial", statistics_.initialImbalance)
+      .set("load imbalance max", statistics_.maxImbalance)
+      .set("load imbalance final", statistics_.finalImbalance)
+      .set("rebalances", statistics_.rebalances)
+      .set("migrated particles", statistics_.migratedParticles)
+      .set("ghost particles mean", statistics_.ghostParticlesTotal / steps)
+      .set("bytes sent per step, largest rank",
+           JsonValue::object()
+               .set("migration", static_cast<double>(migrationBytes) / steps)
+               .set("ghost build", static_cast<double>(ghostBuildBytes) / steps)
+               .set("ghost refresh", static_cast<double>(haloRefreshBytes) / steps));
   JsonValue probes = JsonValue::array();
   for (const auto& p : probes_) {
     JsonValue probe = JsonValue::object();
@@ -234,6 +298,7 @@ void Simulation::writeSummary() const {
       .set("status", statusName(statistics_.status))
       .set("failure", statistics_.failure)
       .set("ranks", comm_->getSize())
+      .set("distribution", distribution)
       .set("particles", particles)
       .set("steps", statistics_.steps)
       .set("simulated time", statistics_.simulatedTime)

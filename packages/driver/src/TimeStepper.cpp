@@ -2,6 +2,10 @@
 #include "trimps/driver/TimeStepper.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "trimps/distribution/Collective.hpp"
 
 #include "trimps/operator/Collision.hpp"
 #include "trimps/operator/ExplicitUpdate.hpp"
@@ -30,70 +34,104 @@ class PhaseTimer {
 
 }  // namespace
 
-TimeStepper::TimeStepper(ParticleSet& particles, const MpsParameters& parameters, const Method& method,
-                         const StepOptions& options, PressureSolver& solver, Teuchos::RCP<const Comm> comm)
-    : particles_(particles),
+TimeStepper::TimeStepper(DistributedParticles& particles, const MpsParameters& parameters, const Method& method,
+                         const StepOptions& options, PressureSolver& solver)
+    : distributed_(particles),
+      particles_(particles.particles()),
       parameters_(parameters),
       method_(method),
       options_(options),
       solver_(solver),
-      poisson_(particles.kind, comm) {
-  const int n = particles.size();
-  viscousAcceleration_ = VectorView("trimps::viscousAcceleration", n);
-  velocityChange_ = VectorView("trimps::velocityChange", n);
-  pressureGradient_ = VectorView("trimps::pressureGradient", n);
-  source_ = ScalarView("trimps::source", n);
-  work_ = ScalarView("trimps::work", n);
-  pressureMinimum_ = ScalarView("trimps::pressureMinimum", n);
+      poisson_(particles.comm()) {
+  resizeScratch(particles_.size());
+}
+
+void TimeStepper::resizeScratch(int n) {
+  if (static_cast<int>(source_.extent(0)) == n) return;
+  auto vector = [n](const std::string& label) { return VectorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n); };
+  auto scalar = [n](const std::string& label) { return ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n); };
+  viscousAcceleration_ = vector("trimps::viscousAcceleration");
+  velocityChange_ = vector("trimps::velocityChange");
+  pressureGradient_ = vector("trimps::pressureGradient");
+  startPosition_ = vector("trimps::startPosition");
+  source_ = scalar("trimps::source");
+  work_ = scalar("trimps::work");
+  pressureMinimum_ = scalar("trimps::pressureMinimum");
 }
 
 void TimeStepper::updateNumberDensity() {
-  neighbors_.build(particles_.position, parameters_.largestRadius());
-  computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, particles_.numberDensity);
+  const ParticleSet& p = particles_;
+  agreeOnFailure(*distributed_.comm(), [&] { neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId); });
+  computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, p.numberDensity);
 }
 
 StepReport TimeStepper::advance(double dt) {
   StepReport report;
   report.dt = dt;
   ParticleSet& p = particles_;
+  const Comm& comm = *distributed_.comm();
   const double cellSize = parameters_.largestRadius();
+  auto buildNeighbors = [&] {
+    PhaseTimer t(times_.neighborSearch);
+    // A non-finite position throws on one rank only; every rank must leave the step together.
+    agreeOnFailure(comm, [&] { neighbors_.build(p.position, cellSize, p.numOwned, p.globalId); });
+  };
+  auto owned = std::make_pair(0, p.numOwned);
 
+  {  // 0. owner and ghosts for this step
+    PhaseTimer t(times_.distribution);
+    report.distribution = distributed_.redistribute();
+    resizeScratch(p.size());
+    owned = std::make_pair(0, p.numOwned);
+    Kokkos::deep_copy(Kokkos::subview(startPosition_, owned, Kokkos::ALL), Kokkos::subview(p.position, owned, Kokkos::ALL));
+  }
+  const Halo& halo = distributed_.halo();
   {  // 1. explicit prediction, neighbours at r^k
+    buildNeighbors();
     {
-      PhaseTimer t(times_.neighborSearch);
-      neighbors_.build(p.position, cellSize);
+      PhaseTimer t(times_.operators);
+      if (options_.kinematicViscosity > 0.0) {
+        viscousAcceleration(neighbors_, parameters_.laplacianKernel, options_.kinematicViscosity, p.velocity, p.kind,
+                            viscousAcceleration_);
+      } else {
+        Kokkos::deep_copy(viscousAcceleration_, 0.0);
+      }
+      predictVelocityAndPosition(dt, viscousAcceleration_, options_.gravityX, options_.gravityY, p.kind, p.velocity,
+                                 p.position);
     }
-    PhaseTimer t(times_.operators);
-    if (options_.kinematicViscosity > 0.0) {
-      viscousAcceleration(neighbors_, parameters_.laplacianKernel, options_.kinematicViscosity, p.velocity, p.kind,
-                          viscousAcceleration_);
-    } else {
-      Kokkos::deep_copy(viscousAcceleration_, 0.0);
-    }
-    predictVelocityAndPosition(dt, viscousAcceleration_, options_.gravityX, options_.gravityY, p.kind, p.velocity,
-                               p.position);
     // 2. collisions at r*: the bins are from r^k, but the pair distances are read from the current
     // positions, and a Courant-limited step moves a particle far less than cellSize - alpha l0.
     if (parameters_.collisionEnabled) {
-      report.collisions = applyCollisions(neighbors_, parameters_.collisionDistance * parameters_.spacing,
-                                          parameters_.restitution, dt, p.kind, p.velocity, p.position, velocityChange_);
+      {
+        PhaseTimer t(times_.distribution);
+        halo.refresh(p.position, p.velocity);
+      }
+      PhaseTimer t(times_.operators);
+      const int local = applyCollisions(neighbors_, parameters_.collisionDistance * parameters_.spacing,
+                                        parameters_.restitution, dt, p.kind, p.velocity, p.position, velocityChange_);
+      report.collisions = static_cast<int>(globalSum(comm, static_cast<long long>(local)));
     }
+    PhaseTimer t(times_.distribution);
+    halo.refresh(p.position, p.velocity);
   }
   {  // 3. neighbours, number density and free surface at r*
-    {
-      PhaseTimer t(times_.neighborSearch);
-      neighbors_.build(p.position, cellSize);
-    }
+    buildNeighbors();
     PhaseTimer t(times_.operators);
     computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, p.numberDensity);
-    report.freeSurfaceParticles = detectFreeSurface(p.numberDensity, p.kind, parameters_.numberDensityKernel.numberDensity,
-                                                    parameters_.freeSurfaceThreshold, p.freeSurface);
+    const int surface = detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),
+                                          parameters_.numberDensityKernel.numberDensity,
+                                          parameters_.freeSurfaceThreshold, Kokkos::subview(p.freeSurface, owned));
+    report.freeSurfaceParticles = static_cast<int>(globalSum(comm, static_cast<long long>(surface)));
     poissonSource(method_.source, parameters_, dt, neighbors_, p.numberDensity, p.velocity, p.kind, work_, source_);
+  }
+  {
+    PhaseTimer t(times_.distribution);
+    halo.refresh(p.freeSurface);
   }
   {  // 4. the pressure Poisson equation
     {
       PhaseTimer t(times_.assembly);
-      report.assembly = poisson_.assemble(neighbors_, p.kind, p.freeSurface, source_, parameters_, dt);
+      report.assembly = poisson_.assemble(neighbors_, p, halo, source_, parameters_, dt);
       if (options_.warmStart) poisson_.setInitialGuess(p.pressure);
       else poisson_.solution()->putScalar(0.0);
     }
@@ -106,8 +144,28 @@ StepReport TimeStepper::advance(double dt) {
   {  // 5-6. pressure gradient and correction
     PhaseTimer t(times_.operators);
     pressureGradient(method_.gradient, parameters_.cmpsMinimum, neighbors_, parameters_.gradientKernel, parameters_.clampNegativePressure,
-                     p.pressure, p.kind, work_, pressureMinimum_, pressureGradient_);
+                     p.pressure, p.kind, work_, pressureMinimum_, pressureGradient_, &halo);
     correctVelocityAndPosition(dt, parameters_.density, pressureGradient_, p.kind, p.velocity, p.position);
+  }
+  {  // the ghosts of this step covered every neighbour only if nobody moved more than half the skin
+    double largest = 0.0;
+    const VectorView start = startPosition_, position = p.position;
+    Kokkos::parallel_reduce(
+        "trimps::LargestDisplacement", RangePolicy(0, p.numOwned),
+        KOKKOS_LAMBDA(const int i, double& m) {
+          const double dx = position(i, 0) - start(i, 0), dy = position(i, 1) - start(i, 1);
+          const double d = std::sqrt(dx * dx + dy * dy);
+          m = (d > m || d != d) ? d : m;  // a NaN displacement counts as too large
+        },
+        Kokkos::Max<double>(largest));
+    report.largestDisplacement = globalMaximum(comm, largest);
+    const double skin = distributed_.options().haloWidth - cellSize;
+    if (!(report.largestDisplacement <= 0.5 * skin)) {
+      std::ostringstream msg;
+      msg << "a particle moved " << report.largestDisplacement << " m in one step, more than half the halo skin ("
+          << 0.5 * skin << " m): reduce the time step or raise distribution/halo skin";
+      throw std::runtime_error(msg.str());
+    }
   }
   return report;
 }

@@ -41,9 +41,17 @@ BoundingBox boundingBox(const VectorView& position) {
 }  // namespace
 
 void CellList::build(const VectorView& position, double cellSize) {
+  build(position, cellSize, static_cast<int>(position.extent(0)), GlobalIdView());
+}
+
+void CellList::build(const VectorView& position, double cellSize, int numQueries, const GlobalIdView& sortKey) {
   if (!(cellSize > 0.0)) throw std::invalid_argument("CellList::build: cell size must be positive");
   const int n = static_cast<int>(position.extent(0));
+  if (numQueries < 0 || numQueries > n) throw std::invalid_argument("CellList::build: numQueries out of range");
+  if (sortKey.data() != nullptr && static_cast<int>(sortKey.extent(0)) != n)
+    throw std::invalid_argument("CellList::build: sort key and positions differ in length");
   position_ = position;
+  numQueries_ = numQueries;
   cellSize_ = cellSize;
   inverseCellSize_ = 1.0 / cellSize;
   if (n == 0) {
@@ -59,10 +67,10 @@ void CellList::build(const VectorView& position, double cellSize) {
         << " particle(s) have a non-finite position (the run has blown up)";
     throw std::runtime_error(msg.str());
   }
-  originX_ = box.minX;
-  originY_ = box.minY;
-  const double cellsX = std::floor((box.maxX - box.minX) * inverseCellSize_) + 1.0;
-  const double cellsY = std::floor((box.maxY - box.minY) * inverseCellSize_) + 1.0;
+  originCellX_ = static_cast<long long>(std::floor(box.minX * inverseCellSize_));
+  originCellY_ = static_cast<long long>(std::floor(box.minY * inverseCellSize_));
+  const double cellsX = std::floor(box.maxX * inverseCellSize_) - static_cast<double>(originCellX_) + 1.0;
+  const double cellsY = std::floor(box.maxY * inverseCellSize_) - static_cast<double>(originCellY_) + 1.0;
   // A particle thrown far away would make a huge, mostly empty grid: refuse rather than exhaust
   // memory (the distributed-particles issue bounds the domain properly).
   if (cellsX * cellsY > 64.0 * n + 1.0e7) {
@@ -80,8 +88,8 @@ void CellList::build(const VectorView& position, double cellSize) {
   const CellList self = *this;
   Kokkos::parallel_for(
       "trimps::CellList::Count", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        const int cx = self.cellCoordinate(position(i, 0), self.originX_, self.numCellsX_);
-        const int cy = self.cellCoordinate(position(i, 1), self.originY_, self.numCellsY_);
+        const int cx = self.cellCoordinate(position(i, 0), self.originCellX_, self.numCellsX_);
+        const int cy = self.cellCoordinate(position(i, 1), self.originCellY_, self.numCellsY_);
         const int cell = cy * self.numCellsX_ + cx;
         cellOfParticle(i) = cell;
         Kokkos::atomic_increment(&cellCount(cell));
@@ -105,12 +113,15 @@ void CellList::build(const VectorView& position, double cellSize) {
         slots(offset(cell) + Kokkos::atomic_fetch_add(&cellCount(cell), 1)) = i;
       });
 
+  const bool byKey = sortKey.data() != nullptr;
   Kokkos::parallel_for(
       "trimps::CellList::SortWithinCells", RangePolicy(0, numCells), KOKKOS_LAMBDA(const int c) {
+        auto key = [&](int i) { return byKey ? sortKey(i) : static_cast<long long>(i); };
         for (int a = offset(c) + 1; a < offset(c + 1); ++a) {
           const int value = slots(a);
+          const long long valueKey = key(value);
           int b = a - 1;
-          while (b >= offset(c) && slots(b) > value) {
+          while (b >= offset(c) && key(slots(b)) > valueKey) {
             slots(b + 1) = slots(b);
             --b;
           }

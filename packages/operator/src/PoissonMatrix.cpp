@@ -1,69 +1,90 @@
 //! \file PoissonMatrix.cpp
 //! Count, scan, fill: row lengths from the neighbour list, a scan to row pointers, a fill of sorted
-//! rows, handed to Tpetra through the local-matrix constructor (no row-by-row inserts).
+//! rows, handed to Tpetra as a local matrix with its maps and importer (no row-by-row inserts and
+//! no directory lookup: the halo knows who owns each ghost).
 #include "trimps/operator/PoissonMatrix.hpp"
 
+#include <limits>
 #include <numeric>
 #include <vector>
 
+#include <Teuchos_CommHelpers.hpp>
+
+#include "trimps/distribution/Collective.hpp"
 #include "trimps/particles/WeightFunction.hpp"
 
 namespace trimps {
 
-// The isolated-cluster search walks the neighbour list on the host.
+// Numbering and the isolated-cluster search walk the particles on the host.
 static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible,
-              "PoissonSystem::markIsolatedClusters needs host-accessible particle views");
+              "PoissonSystem needs host-accessible particle views");
 
-PoissonSystem::PoissonSystem(const IntView& kind, Teuchos::RCP<const Comm> comm) : comm_(comm) {
-  const int n = static_cast<int>(kind.extent(0));
-  unknownOfParticle_ = IntView("trimps::PoissonSystem::unknownOfParticle", n);
+void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& halo) {
+  const int n = particles.size();
+  const int numOwned = particles.numOwned;
+  if (halo.numOwned() != numOwned || halo.numGhosts() != particles.numGhosts())
+    throw std::invalid_argument("PoissonSystem::assemble: the halo does not describe these particles");
+  unknownOfParticle_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::unknownOfParticle"), n);
   dirichlet_ = IntView("trimps::PoissonSystem::dirichlet", n);
-  const IntView unknownOf = unknownOfParticle_;
-  int count = 0;
-  Kokkos::parallel_scan(
-      "trimps::PoissonSystem::NumberUnknowns", RangePolicy(0, n),
-      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
-        const bool unknown = carriesPressure(kind(i));
-        if (final) unknownOf(i) = unknown ? running : -1;
-        if (unknown) ++running;
-      },
-      count);
-  numUnknowns_ = count;
-  particleOfUnknown_ = IntView("trimps::PoissonSystem::particleOfUnknown", count);
-  const IntView particleOf = particleOfUnknown_;
-  Kokkos::parallel_for(
-      "trimps::PoissonSystem::InvertNumbering", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        if (unknownOf(i) >= 0) particleOf(unknownOf(i)) = i;
-      });
+  Teuchos::Array<int> ghostOwners;
+  std::vector<int> particleOf;
+  numRows_ = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!carriesPressure(particles.kind(i))) {
+      unknownOfParticle_(i) = -1;
+      continue;
+    }
+    unknownOfParticle_(i) = static_cast<int>(particleOf.size());
+    particleOf.push_back(i);
+    if (i < numOwned) numRows_ = static_cast<int>(particleOf.size());  // owned unknowns come first
+    else ghostOwners.push_back(halo.ghostOwner(i - numOwned));
+  }
+  numColumns_ = static_cast<int>(particleOf.size());
+  particleOfUnknown_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::particleOfUnknown"),
+                               numColumns_);
+  for (int u = 0; u < numColumns_; ++u) particleOfUnknown_(u) = particleOf[u];
 
-  rowMap_ = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(numUnknowns_), 0, comm_));
-  numOwned_ = static_cast<int>(rowMap_->getNodeNumElements());
-  firstOwned_ = numOwned_ > 0 ? rowMap_->getMinGlobalIndex() : 0;
-  replicatedMap_ = Tpetra::createLocalMapWithNode<LocalOrdinal, GlobalOrdinal, Node>(
-      static_cast<size_t>(numUnknowns_), comm_);
-  replicationImporter_ = Teuchos::rcp(new Import(rowMap_, replicatedMap_));
+  // Global row indices are contiguous, rank by rank: Amesos2's direct solvers (the coarse solve,
+  // or the whole solve when the hierarchy has one level) index their matrix by global row and go
+  // wrong when the indices have gaps, as particle ids of fluid and wall particles do. A ghost's
+  // index is its owner's, brought by a halo refresh.
+  long long firstRow = 0;
+  const long long myRows = numRows_;
+  Teuchos::scan(*comm_, Teuchos::REDUCE_SUM, myRows, Teuchos::outArg(firstRow));
+  firstRow -= myRows;
+  ScalarView globalRow(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::globalRow"), n);
+  for (int u = 0; u < numRows_; ++u) globalRow(particleOf[u]) = static_cast<double>(firstRow + u);
+  halo.refresh(globalRow);
+  std::vector<GlobalOrdinal> ids(numColumns_);
+  for (int u = 0; u < numColumns_; ++u)
+    ids[u] = u < numRows_ ? firstRow + u : static_cast<GlobalOrdinal>(globalRow(particleOf[u]));
+
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  rowMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numRows_), 0, comm_));
+  columnMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numColumns_), 0, comm_));
+  importer_ = Teuchos::rcp(new Import(rowMap_, columnMap_, ghostOwners));
+  numUnknowns_ = static_cast<long long>(rowMap_->getGlobalNumElements());
   rightHandSide_ = Teuchos::rcp(new Vector(rowMap_));
   solution_ = Teuchos::rcp(new Vector(rowMap_));
   coordinates_ = Teuchos::rcp(new MultiVector(rowMap_, spaceDim));
-  replicatedSolution_ = Teuchos::rcp(new Vector(replicatedMap_));
-  ghostNeeded_ = IntView("trimps::PoissonSystem::ghostNeeded", numUnknowns_);
-  ghostSlot_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::ghostSlot"),
-                       numUnknowns_);
 }
 
-void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const IntView& kind, double radius,
+void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const ParticleSet& particles, double radius,
                                          AssemblyReport& report) {
-  // Union-find over the graph of non-Dirichlet unknowns. A cluster is grounded when one of its
-  // members has a Dirichlet neighbour; the others make the operator singular.
-  const int numUnknowns = static_cast<int>(numUnknowns_);
-  std::vector<int> parent(numUnknowns);
+  // Union-find over the local graph of non-Dirichlet unknowns (edges seen from the owned rows), then
+  // label propagation across ranks: a cluster's label is the smallest global id in it, and it is
+  // grounded when a member has a Dirichlet neighbour. Ghost columns import the label and flag of
+  // their owner's local cluster until nothing changes on any rank.
+  const int numColumns = numColumns_;
+  std::vector<int> parent(numColumns);
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&parent](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  std::vector<char> touchesDirichlet(numUnknowns, 0);
-  for (int u = 0; u < numUnknowns; ++u) {
+  const IntView& kind = particles.kind;
+  std::vector<char> touchesDirichlet(numColumns, 0);
+  for (int u = 0; u < numRows_; ++u) {
     const int i = particleOfUnknown_(u);
     if (dirichlet_(i)) continue;
     neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double) {
@@ -76,24 +97,64 @@ void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const IntVie
       }
     });
   }
-  std::vector<char> grounded(numUnknowns, 0);
-  for (int u = 0; u < numUnknowns; ++u)
-    if (touchesDirichlet[u]) grounded[root(u)] = 1;
-  for (int u = 0; u < numUnknowns; ++u) {
+  std::vector<long long> label(numColumns, std::numeric_limits<long long>::max());
+  std::vector<char> grounded(numColumns, 0);
+  for (int u = 0; u < numColumns; ++u) {
+    const int i = particleOfUnknown_(u);
+    if (dirichlet_(i)) continue;
+    const int r = root(u);
+    label[r] = std::min(label[r], static_cast<long long>(particles.globalId(i)));
+    if (touchesDirichlet[u]) grounded[r] = 1;
+  }
+  MultiVector rowValues(rowMap_, 2, false), columnValues(columnMap_, 2, false);
+  for (;;) {
+    ++report.clusterRounds;
+    {
+      auto v = rowValues.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (int u = 0; u < numRows_; ++u) {
+        const int i = particleOfUnknown_(u);
+        const bool fixed = dirichlet_(i);
+        v(u, 0) = fixed ? static_cast<double>(particles.globalId(i)) : static_cast<double>(label[root(u)]);
+        v(u, 1) = fixed ? 1.0 : grounded[root(u)];
+      }
+    }
+    columnValues.doImport(rowValues, *importer_, Tpetra::INSERT);
+    bool changed = false;
+    auto v = columnValues.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (int u = numRows_; u < numColumns; ++u) {
+      if (dirichlet_(particleOfUnknown_(u))) continue;
+      const int r = root(u);
+      const auto theirs = static_cast<long long>(v(u, 0));
+      if (theirs < label[r]) {
+        label[r] = theirs;
+        changed = true;
+      }
+      if (v(u, 1) != 0.0 && !grounded[r]) {
+        grounded[r] = 1;
+        changed = true;
+      }
+    }
+    if (!anyRank(*comm_, changed)) break;
+  }
+  long long isolated = 0, clusters = 0;
+  for (int u = 0; u < numColumns; ++u) {
     const int i = particleOfUnknown_(u);
     if (dirichlet_(i) || grounded[root(u)]) continue;
-    if (root(u) == u) ++report.isolatedClusters;
-    ++report.isolatedParticles;
+    if (u < numRows_) {
+      ++isolated;
+      if (particles.globalId(i) == label[root(u)]) ++clusters;
+    }
+    dirichlet_(i) = 1;  // ghosts too: their owner reaches the same verdict
   }
-  for (int u = 0; u < numUnknowns; ++u) {
-    const int i = particleOfUnknown_(u);
-    if (!dirichlet_(i) && !grounded[root(u)]) dirichlet_(i) = 1;
-  }
+  report.isolatedParticles = globalSum(*comm_, isolated);
+  report.isolatedClusters = globalSum(*comm_, clusters);
 }
 
-AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const IntView& kind, const IntView& freeSurface,
+AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const ParticleSet& particles, const Halo& halo,
                                        const ScalarView& source, const MpsParameters& parameters, double dt) {
+  if (comm_.is_null()) comm_ = halo.comm();
   AssemblyReport report;
+  numberUnknowns(particles, halo);
   const auto& kernel = parameters.laplacianKernel;
   const double radius = kernel.radius;
   const double laplacianFactor = 2.0 * spaceDim / (kernel.lambda * kernel.numberDensity);
@@ -102,61 +163,35 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const IntView&
   const double dirichletDiagonal = laplacianFactor * kernel.numberDensity;
 
   const IntView dirichlet = dirichlet_;
-  Kokkos::deep_copy(dirichlet, freeSurface);
-  if (!(parameters.artificialCompressibility > 0.0)) markIsolatedClusters(neighbors, kind, radius, report);
+  const IntView kind = particles.kind;
+  Kokkos::deep_copy(dirichlet, particles.freeSurface);
+  if (!(parameters.artificialCompressibility > 0.0)) markIsolatedClusters(neighbors, particles, radius, report);
 
   const IntView particleOf = particleOfUnknown_;
   const IntView unknownOf = unknownOfParticle_;
-  const long long first = firstOwned_;
-  const long long last = firstOwned_ + numOwned_;
-  const int numOwned = numOwned_;
-  auto isOwned = KOKKOS_LAMBDA(long long u) { return u >= first && u < last; };
+  const int numRows = numRows_;
 
-  // Count: one diagonal plus one entry per non-Dirichlet pressure neighbour; mark ghost columns.
-  RowPointers rowPointers("trimps::PoissonSystem::rowPointers", numOwned + 1);
-  const IntView ghostNeeded = ghostNeeded_;
-  Kokkos::deep_copy(ghostNeeded, 0);
+  // Count: one diagonal plus one entry per non-Dirichlet pressure neighbour.
+  RowPointers rowPointers("trimps::PoissonSystem::rowPointers", numRows + 1);
   Kokkos::parallel_for(
-      "trimps::PoissonMatrix::Count", RangePolicy(0, numOwned), KOKKOS_LAMBDA(const int row) {
-        const int i = particleOf(first + row);
+      "trimps::PoissonMatrix::Count", RangePolicy(0, numRows), KOKKOS_LAMBDA(const int row) {
+        const int i = particleOf(row);
         int entries = 1;
         if (!dirichlet(i)) {
           neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double) {
-            if (!carriesPressure(kind(j)) || dirichlet(j)) return;
-            ++entries;
-            if (!isOwned(unknownOf(j))) ghostNeeded(unknownOf(j)) = 1;
+            if (carriesPressure(kind(j)) && !dirichlet(j)) ++entries;
           });
         }
         rowPointers(row + 1) = entries;
       });
   size_t totalEntries = 0;
   Kokkos::parallel_scan(
-      "trimps::PoissonMatrix::Scan", RangePolicy(0, numOwned),
+      "trimps::PoissonMatrix::Scan", RangePolicy(0, numRows),
       KOKKOS_LAMBDA(const int row, size_t& running, const bool final) {
         running += rowPointers(row + 1);
         if (final) rowPointers(row + 1) = running;
       },
       totalEntries);
-
-  // Column map: owned unknowns in order, then ghosts by ascending global index.
-  const IntView ghostSlot = ghostSlot_;
-  int numGhosts = 0;
-  Kokkos::parallel_scan(
-      "trimps::PoissonMatrix::NumberGhosts", RangePolicy(0, numUnknowns_),
-      KOKKOS_LAMBDA(const int u, int& running, const bool final) {
-        if (final) ghostSlot(u) = running;
-        running += ghostNeeded(u);
-      },
-      numGhosts);
-  Kokkos::View<GlobalOrdinal*, MemorySpace> columnGlobalIds("trimps::PoissonSystem::columnGlobalIds",
-                                                            numOwned + numGhosts);
-  Kokkos::parallel_for(
-      "trimps::PoissonMatrix::ColumnIds", RangePolicy(0, numUnknowns_), KOKKOS_LAMBDA(const int u) {
-        if (isOwned(u)) columnGlobalIds(u - first) = u;
-        else if (ghostNeeded(u)) columnGlobalIds(numOwned + ghostSlot(u)) = u;
-      });
-  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  auto columnMap = Teuchos::rcp(new Map(invalid, columnGlobalIds, 0, comm_));
 
   // Fill, then sort each row by local column index (the local-matrix constructor requires it).
   ColumnIndices columns(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::columns"), totalEntries);
@@ -165,8 +200,8 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const IntView&
   auto coordinates = coordinates_->getLocalViewDevice(Tpetra::Access::OverwriteAll);
   const VectorView position = neighbors.position();
   Kokkos::parallel_for(
-      "trimps::PoissonMatrix::Fill", RangePolicy(0, numOwned), KOKKOS_LAMBDA(const int row) {
-        const int i = particleOf(first + row);
+      "trimps::PoissonMatrix::Fill", RangePolicy(0, numRows), KOKKOS_LAMBDA(const int row) {
+        const int i = particleOf(row);
         coordinates(row, 0) = position(i, 0);
         coordinates(row, 1) = position(i, 1);
         const size_t begin = rowPointers(row);
@@ -183,8 +218,7 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const IntView&
           const double coupling = laplacianFactor * weight(r, radius);
           diagonal += coupling;
           if (dirichlet(j)) return;
-          const long long u = unknownOf(j);
-          columns(next) = isOwned(u) ? static_cast<int>(u - first) : numOwned + ghostSlot(u);
+          columns(next) = unknownOf(j);
           values(next) = -coupling;
           ++next;
         });
@@ -204,14 +238,14 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const IntView&
         }
       });
 
-  matrix_ = Teuchos::rcp(new CrsMatrix(rowMap_, columnMap, rowPointers, columns, values));
-  matrix_->fillComplete(rowMap_, rowMap_);
+  LocalMatrix local("trimps::PoissonSystem::A", numRows, numColumns_, totalEntries, values, rowPointers, columns);
+  matrix_ = Teuchos::rcp(new CrsMatrix(local, rowMap_, columnMap_, rowMap_, rowMap_, importer_, Teuchos::null));
 
   long long dirichletCount = 0;
   Kokkos::parallel_reduce(
-      "trimps::PoissonMatrix::CountDirichlet", RangePolicy(0, numUnknowns_),
+      "trimps::PoissonMatrix::CountDirichlet", RangePolicy(0, numRows),
       KOKKOS_LAMBDA(const int u, long long& c) { c += dirichlet(particleOf(u)); }, dirichletCount);
-  report.dirichletUnknowns = dirichletCount;
+  report.dirichletUnknowns = globalSum(*comm_, dirichletCount);
   report.globalNonzeros = static_cast<long long>(matrix_->getGlobalNumEntries());
   return report;
 }
@@ -220,17 +254,17 @@ void PoissonSystem::setInitialGuess(const ScalarView& pressure) {
   auto x = solution_->getLocalViewDevice(Tpetra::Access::OverwriteAll);
   const IntView particleOf = particleOfUnknown_;
   const IntView dirichlet = dirichlet_;
-  const long long first = firstOwned_;
   Kokkos::parallel_for(
-      "trimps::PoissonSystem::InitialGuess", RangePolicy(0, numOwned_), KOKKOS_LAMBDA(const int row) {
-        const int i = particleOf(first + row);
+      "trimps::PoissonSystem::InitialGuess", RangePolicy(0, numRows_), KOKKOS_LAMBDA(const int row) {
+        const int i = particleOf(row);
         x(row, 0) = dirichlet(i) ? 0.0 : pressure(i);
       });
 }
 
 void PoissonSystem::scatterSolution(const ScalarView& pressure) const {
-  replicatedSolution_->doImport(*solution_, *replicationImporter_, Tpetra::INSERT);
-  auto x = replicatedSolution_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  Vector columnSolution(columnMap_);
+  columnSolution.doImport(*solution_, *matrix_->getGraph()->getImporter(), Tpetra::INSERT);
+  auto x = columnSolution.getLocalViewDevice(Tpetra::Access::ReadOnly);
   const IntView unknownOf = unknownOfParticle_;
   const IntView dirichlet = dirichlet_;
   Kokkos::parallel_for(

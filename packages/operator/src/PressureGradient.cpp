@@ -1,6 +1,10 @@
 //! \file PressureGradient.cpp
 #include "trimps/operator/PressureGradient.hpp"
 
+#include <limits>
+
+#include "trimps/distribution/Collective.hpp"
+
 #include "trimps/particles/WeightFunction.hpp"
 
 namespace trimps {
@@ -71,15 +75,21 @@ void pressureGradientCMPS(const CellList& neighbors, const LatticeConstants& ker
 
 void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
                       const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure, const IntView& kind, const ScalarView& work,
-                      const ScalarView& minimum, const VectorView& gradient) {
+                      const ScalarView& minimum, const VectorView& gradient, const Halo* halo) {
   Kokkos::parallel_for(
       "trimps::PressureForGradient", RangePolicy(0, pressure.extent(0)), KOKKOS_LAMBDA(const int i) {
         work(i) = (clampNegative && pressure(i) < 0.0) ? 0.0 : pressure(i);
       });
   if (model == GradientModel::CMPS && cmpsMinimum == CmpsMinimum::Global) {
     pressureGlobalMinimum(work, kind, minimum);
+    if (halo != nullptr) {
+      double lowest = std::numeric_limits<double>::infinity();  // a rank may hold no particle
+      if (minimum.extent(0) > 0) Kokkos::deep_copy(lowest, Kokkos::subview(minimum, 0));
+      Kokkos::deep_copy(minimum, globalMinimum(*halo->comm(), lowest));
+    }
   } else {
     pressureMinimum(neighbors, kernel.radius, work, kind, minimum);
+    if (halo != nullptr && model == GradientModel::CMPS) halo->refresh(minimum);
   }
   if (model == GradientModel::MPS) {
     pressureGradientMPS(neighbors, kernel, work, minimum, kind, gradient);

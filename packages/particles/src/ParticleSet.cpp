@@ -10,7 +10,8 @@ ParticleSet::ParticleSet(int n)
       numberDensity("trimps::numberDensity", n),
       kind("trimps::kind", n),
       freeSurface("trimps::freeSurface", n),
-      globalId("trimps::globalId", n) {}
+      globalId("trimps::globalId", n),
+      numOwned(n) {}
 
 HostParticles copyToHost(const ParticleSet& p) {
   HostParticles h;
@@ -28,7 +29,7 @@ KindCounts countKinds(const ParticleSet& p) {
   KindCounts c;
   const auto kind = p.kind;
   Kokkos::parallel_reduce(
-      "trimps::CountKinds", RangePolicy(0, p.size()),
+      "trimps::CountKinds", RangePolicy(0, p.numOwned),
       KOKKOS_LAMBDA(const int i, long long& f, long long& w, long long& d) {
         if (kind(i) == kindCode(ParticleKind::Fluid)) ++f;
         else if (kind(i) == kindCode(ParticleKind::Wall)) ++w;

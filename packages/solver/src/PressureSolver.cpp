@@ -127,6 +127,7 @@ struct PressureSolver::Persistent {
   Teuchos::RCP<LinearProblem> problem;
   Teuchos::RCP<ConjugateGradient> conjugateGradient;
   Teuchos::RCP<MueLu::TpetraOperator<Scalar, LocalOrdinal, GlobalOrdinal, Node>> preconditioner;
+  Teuchos::RCP<const Map> rowMap;  // of the matrix the preconditioner was built for
 };
 
 PressureSolver::PressureSolver(const Teuchos::ParameterList& belos, const Teuchos::ParameterList& muelu)
@@ -152,6 +153,12 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
   setupTimer.start();
   auto& kept = *persistent_;
   const auto nonConstMatrix = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
+  // Particles that change owner change the row map. The hierarchy is set up again for each new
+  // matrix, with the new coordinates on level 0 (the repartitioning reads them); when the row map
+  // changed, the Belos problem, which keeps vectors of the old map, is made anew as well.
+  // Map::isSameAs is collective.
+  const bool sameRows = !kept.rowMap.is_null() && matrix->getRowMap()->isSameAs(*kept.rowMap);
+  kept.rowMap = matrix->getRowMap();
   if (kept.preconditioner.is_null()) {
     Teuchos::ParameterList mueluParameters = muelu_;
     // On several ranks the fine level must not be the coarse level: a direct coarse solve of a level
@@ -168,6 +175,10 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
     const Teuchos::RCP<Operator> asOperator = nonConstMatrix;
     kept.preconditioner = MueLu::CreateTpetraPreconditioner(asOperator, mueluParameters);
   } else {
+    // The particles moved since the last set-up (and may have changed owner): the repartitioning
+    // must see this step's coordinates.
+    kept.preconditioner->GetHierarchy()->GetLevel(0)->Set(
+        "Coordinates", MueLu::TpetraMultiVector_To_XpetraMultiVector<Scalar, LocalOrdinal, GlobalOrdinal, Node>(coordinates));
     // A full set-up of the same hierarchy for the new matrix ("reuse: type" none by default).
     MueLu::ReuseTpetraPreconditioner(nonConstMatrix, *kept.preconditioner);
   }
@@ -175,10 +186,14 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
 
   solveTimer.start();
   const Teuchos::RCP<Operator> matrixOperator = nonConstMatrix;
-  if (kept.problem.is_null()) {
+  // Belos::LinearProblem keeps its residual vectors across setProblem() as long as the column count
+  // matches, whatever their map: a new row map needs a new problem.
+  if (kept.problem.is_null() || !sameRows) {
     kept.problem = Teuchos::rcp(new LinearProblem(matrixOperator, x, rhs));
-    kept.conjugateGradient = Teuchos::rcp(new ConjugateGradient());
-    kept.conjugateGradient->setParameters(Teuchos::rcp(new Teuchos::ParameterList(belos_)));
+    if (kept.conjugateGradient.is_null()) {
+      kept.conjugateGradient = Teuchos::rcp(new ConjugateGradient());
+      kept.conjugateGradient->setParameters(Teuchos::rcp(new Teuchos::ParameterList(belos_)));
+    }
   } else {
     kept.problem->setOperator(matrixOperator);
     kept.problem->setLHS(x);

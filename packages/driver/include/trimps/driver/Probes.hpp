@@ -7,6 +7,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include "trimps/distribution/Collective.hpp"
 #include "trimps/particles/ParticleSet.hpp"
 
 namespace trimps {
@@ -15,7 +16,6 @@ struct Probe {
   std::string name;
   double x = 0.0, y = 0.0;  //!< the requested point
   long long globalId = -1;  //!< the particle followed
-  int index = -1;           //!< its local index (particles are replicated and never reordered yet)
   double distance = 0.0;    //!< from the point to the chosen particle at t = 0
   double particleX = 0.0, particleY = 0.0;  //!< the chosen particle's position at t = 0
 };
@@ -25,7 +25,9 @@ struct Probe {
 std::vector<Probe> chooseProbes(const Teuchos::ParameterList& validatedCase, const HostParticles& particles,
                                 const std::string& source);
 
-//! The probes' pressures, in probe order.
-std::vector<double> probePressures(const std::vector<Probe>& probes, const HostParticles& particles);
+//! Collective: the probes' pressures, in probe order, wherever their particles live. particles: the
+//! owned particles sorted by global id first (DistributedParticles keeps them so). Throws
+//! std::runtime_error on every rank if a probe's particle is owned by no rank or by several.
+std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet& particles, const Comm& comm);
 
 }  // namespace trimps

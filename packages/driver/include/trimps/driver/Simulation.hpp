@@ -37,6 +37,12 @@ struct RunStatistics {
   double worstRelativeResidual = 0.0;
   long long isolatedParticleSteps = 0;  //!< sum over steps of particles in isolated clusters
   double maxCourantNumber = 0.0;
+  long long migratedParticles = 0;      //!< owner changes, summed over steps
+  long long rebalances = 0;             //!< repartitions after the initial one
+  double ghostParticlesTotal = 0.0;     //!< ghost copies, summed over steps (for the mean)
+  double initialImbalance = 1.0;
+  double maxImbalance = 1.0;            //!< load imbalance after redistribution, worst step
+  double finalImbalance = 1.0;
   RunStatus status = RunStatus::Completed;
   std::string failure;                  //!< what went wrong, when status != Completed
 };
@@ -57,7 +63,11 @@ class Simulation {
   StepReport step();
 
   double time() const { return time_; }
-  const ParticleSet& particles() const { return particles_; }
+  //! This rank's particles: owned ones (sorted by global id) first, then ghosts.
+  const ParticleSet& particles() const { return distributed_->particles(); }
+  const DistributedParticles& distributedParticles() const { return *distributed_; }
+  //! Collective: the probes' current pressures, in probe order.
+  std::vector<double> probePressures() const;
   const MpsParameters& parameters() const { return parameters_; }
   const Teuchos::ParameterList& validatedCase() const { return case_; }
   const std::vector<Probe>& probes() const { return probes_; }
@@ -68,6 +78,7 @@ class Simulation {
 
  private:
   double nextTimeStep() const;
+  double fluidSpeed() const;  //!< collective: the fastest fluid particle
   void writeSummary() const;
   void printProgress(const StepReport& report, double wallElapsed, bool force);
 
@@ -76,7 +87,7 @@ class Simulation {
   Teuchos::ParameterList case_;
   Method method_;
   MpsParameters parameters_;
-  ParticleSet particles_;
+  std::unique_ptr<DistributedParticles> distributed_;
   KindCounts counts_;
   std::vector<Probe> probes_;
   std::unique_ptr<PressureSolver> solver_;

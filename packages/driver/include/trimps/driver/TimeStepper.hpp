@@ -2,6 +2,7 @@
 //! One semi-implicit MPS time step (METHOD.md "One time step"), with the time spent per phase.
 #pragma once
 
+#include "trimps/distribution/DistributedParticles.hpp"
 #include "trimps/neighbors/CellList.hpp"
 #include "trimps/operator/MpsParameters.hpp"
 #include "trimps/operator/PoissonMatrix.hpp"
@@ -12,6 +13,7 @@ namespace trimps {
 
 //! Wall-clock seconds spent in each phase, accumulated over the steps.
 struct PhaseTimes {
+  double distribution = 0.0;  //!< rebalancing, migration, ghost construction and ghost refreshes
   double neighborSearch = 0.0;
   double operators = 0.0;  //!< every explicit kernel: viscosity, collision, n*, source, gradient
   double assembly = 0.0;   //!< PPE matrix, right-hand side, isolated clusters
@@ -25,6 +27,8 @@ struct StepReport {
   double dt = 0.0;
   int collisions = 0;
   int freeSurfaceParticles = 0;
+  RedistributionReport distribution;
+  double largestDisplacement = 0.0;  //!< [m], over all particles
   AssemblyReport assembly;
   SolveReport solve;
 };
@@ -40,26 +44,34 @@ struct StepOptions {
 class TimeStepper {
  public:
   //! Keeps references to particles and solver, which must outlive the stepper.
-  TimeStepper(ParticleSet& particles, const MpsParameters& parameters, const Method& method,
-              const StepOptions& options, PressureSolver& solver, Teuchos::RCP<const Comm> comm);
+  TimeStepper(DistributedParticles& particles, const MpsParameters& parameters, const Method& method,
+              const StepOptions& options, PressureSolver& solver);
 
-  //! Advances the particles by dt:
-  //!   1. u* = u + dt (nu lap u + g), r* = r + dt u*        (neighbours at r)
-  //!   2. collisions at r*
-  //!   3. neighbours at r*, n*, free surface (Dirichlet set)
-  //!   4. PPE source (MPS or HS), matrix, CG + AMG solve for p
+  //! Collective. Advances the particles by dt:
+  //!   0. redistribute: rebalance if needed, migrate, rebuild ghosts (ghosts hold r, u of step k)
+  //!   1. u* = u + dt (nu lap u + g), r* = r + dt u*        (neighbours at r)  -> refresh r*, u*
+  //!   2. collisions at r*                                                      -> refresh r*, u*
+  //!   3. neighbours at r*, n*, free surface (Dirichlet set)                    -> refresh surface flag
+  //!   4. PPE source (MPS or HS), matrix, CG + AMG solve for p      -> ghost p by the matrix importer
   //!   5. grad p (MPS or CMPS) at r*, 6. u = u* - dt/rho grad p, r = r* + dt u'.
+  //! Kernels compute the owned particles; the refreshes are the only places ghosts change.
   //! A solve that does not converge is reported in StepReport, not thrown: the caller applies the
-  //! failure policy. The number density field left in the particles is n* of this step.
+  //! failure policy. Throws std::runtime_error on every rank when a particle moved more than half
+  //! the halo skin (its ghosts would have missed neighbours). The number density field left in the
+  //! particles is n* of this step.
   StepReport advance(double dt);
 
-  //! Number density at the current positions (for the initial snapshot).
+  //! Number density of the owned particles at the current positions (for the initial snapshot).
   void updateNumberDensity();
 
   const PhaseTimes& phaseTimes() const { return times_; }
   PhaseTimes& phaseTimes() { return times_; }
 
  private:
+  //! Reallocates the per-particle scratch views when the local particle count changed.
+  void resizeScratch(int n);
+
+  DistributedParticles& distributed_;
   ParticleSet& particles_;
   MpsParameters parameters_;
   Method method_;
@@ -69,6 +81,7 @@ class TimeStepper {
   PoissonSystem poisson_;
   VectorView viscousAcceleration_, velocityChange_, pressureGradient_;
   ScalarView source_, work_, pressureMinimum_;
+  VectorView startPosition_;
   PhaseTimes times_;
 };
 

@@ -15,14 +15,25 @@ class CellList {
  public:
   CellList() = default;
 
-  //! Bins the positions. Keeps a shallow copy of the view: kernels see the positions as they are
-  //! when they run, so rebuild after particles move. Throws std::runtime_error on a non-finite
-  //! position (a blown-up run) and std::invalid_argument on a non-positive cell size.
+  //! Bins the positions; every particle is a query particle. Keeps a shallow copy of the view:
+  //! kernels see the positions as they are when they run, so rebuild after particles move. Throws
+  //! std::runtime_error on a non-finite position (a blown-up run) and std::invalid_argument on a
+  //! non-positive cell size.
   void build(const VectorView& position, double cellSize);
+
+  //! Bins all positions (owned particles, then ghosts) but makes only the first numQueries
+  //! (the owned ones) query particles: pair kernels run over i < size() and see every binned
+  //! particle as a neighbour. Within a cell, particles are ordered by sortKey (the global id), and
+  //! the grid is aligned to multiples of cellSize: so the neighbours of a particle come in the same
+  //! order whatever the rank count or the local numbering, and so does every sum over them.
+  void build(const VectorView& position, double cellSize, int numQueries, const GlobalIdView& sortKey);
 
   double cellSize() const { return cellSize_; }
   int numCells() const { return numCellsX_ * numCellsY_; }
-  int size() const { return static_cast<int>(position_.extent(0)); }
+  //! Number of query particles (the range of a pair kernel).
+  int size() const { return numQueries_; }
+  //! Number of binned particles (queries and ghosts).
+  int numBinned() const { return static_cast<int>(position_.extent(0)); }
   const VectorView& position() const { return position_; }
 
   //! Calls f(j, dx, dy, r) for every particle j != i with 0 < r < radius, where
@@ -34,8 +45,8 @@ class CellList {
   KOKKOS_INLINE_FUNCTION void forEachNeighbor(const int i, const double radius, Function&& f) const {
     const double xi = position_(i, 0);
     const double yi = position_(i, 1);
-    const int cx = cellCoordinate(xi, originX_, numCellsX_);
-    const int cy = cellCoordinate(yi, originY_, numCellsY_);
+    const int cx = cellCoordinate(xi, originCellX_, numCellsX_);
+    const int cy = cellCoordinate(yi, originCellY_, numCellsY_);
     const double radius2 = radius * radius;
     for (int by = (cy > 0 ? cy - 1 : 0); by <= (cy + 1 < numCellsY_ ? cy + 1 : cy); ++by) {
       for (int bx = (cx > 0 ? cx - 1 : 0); bx <= (cx + 1 < numCellsX_ ? cx + 1 : cx); ++bx) {
@@ -53,15 +64,18 @@ class CellList {
   }
 
  private:
-  KOKKOS_INLINE_FUNCTION int cellCoordinate(double x, double origin, int numCells) const {
-    int c = static_cast<int>((x - origin) * inverseCellSize_);
-    return c < 0 ? 0 : (c >= numCells ? numCells - 1 : c);
+  //! Cell column (or row) of coordinate x: floor(x / cellSize) on the global grid, minus the
+  //! first cell of this list, clamped to the list.
+  KOKKOS_INLINE_FUNCTION int cellCoordinate(double x, long long originCell, int numCells) const {
+    const long long c = static_cast<long long>(std::floor(x * inverseCellSize_)) - originCell;
+    return c < 0 ? 0 : (c >= numCells ? numCells - 1 : static_cast<int>(c));
   }
 
   VectorView position_;
   IntView cellOffset_;      // size numCells + 1: start of each cell's particles in particleInCell_
-  IntView particleInCell_;  // particle indices grouped by cell, ascending within a cell
-  double originX_ = 0.0, originY_ = 0.0;
+  IntView particleInCell_;  // particle indices grouped by cell, by ascending sort key within a cell
+  long long originCellX_ = 0, originCellY_ = 0;
+  int numQueries_ = 0;
   double cellSize_ = 0.0, inverseCellSize_ = 0.0;
   int numCellsX_ = 0, numCellsY_ = 0;
 };

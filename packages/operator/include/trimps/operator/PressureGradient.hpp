@@ -3,6 +3,7 @@
 //! Only pressure-carrying neighbours (fluid, wall) take part; dummy particles have no pressure.
 #pragma once
 
+#include "trimps/distribution/Halo.hpp"
 #include "trimps/neighbors/CellList.hpp"
 #include "trimps/operator/MpsParameters.hpp"
 
@@ -30,8 +31,11 @@ void pressureGradientCMPS(const CellList& neighbors, const LatticeConstants& ker
 //! first when clamp is set (standard MPS practice; METHOD.md step 5), then p_hat (the neighbourhood
 //! minimum for MPS; for CMPS the one cmpsMinimum selects), then the gradient.
 //! work must have the particle count; it receives the pressure used (clamped or not).
+//! pressure must be current on ghosts too. With a halo (distributed particles), the global minimum
+//! is reduced over all ranks, and the neighbourhood minimum of CMPS, which eq. (9) reads at the
+//! neighbour j, is refreshed on the ghosts; without one, every particle is taken to be local.
 void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
                       const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure, const IntView& kind, const ScalarView& work,
-                      const ScalarView& minimum, const VectorView& gradient);
+                      const ScalarView& minimum, const VectorView& gradient, const Halo* halo = nullptr);
 
 }  // namespace trimps

@@ -8,9 +8,10 @@
 
 namespace trimps {
 
-//! All particle fields, indexed by local particle index 0..size()-1.
-//! Today every rank holds every particle (the PPE is distributed, the particles are replicated);
-//! the distributed-particles issue makes this "owned first, then ghosts" without changing kernels.
+//! All particle fields, indexed by local particle index 0..size()-1: the particles this rank owns
+//! first (0..numOwned-1), then ghost copies of other ranks' particles (numOwned..size()-1), whose
+//! fields are refreshed by the distribution layer's halo exchange. On one rank, or before the
+//! particles are distributed, every particle is owned.
 struct ParticleSet {
   VectorView position;    //!< r [m]
   VectorView velocity;    //!< u [m/s]
@@ -19,12 +20,14 @@ struct ParticleSet {
   IntView kind;           //!< ParticleKind code
   IntView freeSurface;    //!< 1 where the particle is on the free surface (Dirichlet p = 0)
   GlobalIdView globalId;  //!< unique, stable id (the order of the case's particle generation)
+  int numOwned = 0;       //!< owned particles come first; the rest are ghosts
 
   ParticleSet() = default;
-  //! Allocates every field for n particles, zero-initialised.
+  //! Allocates every field for n particles, zero-initialised, all owned.
   explicit ParticleSet(int n);
 
   int size() const { return static_cast<int>(position.extent(0)); }
+  int numGhosts() const { return size() - numOwned; }
 };
 
 //! Host mirror of a particle set, for set-up, probes and output.
@@ -48,6 +51,7 @@ struct KindCounts {
   long long fluid = 0, wall = 0, dummy = 0;
   long long total() const { return fluid + wall + dummy; }
 };
+//! Counts of the owned particles on this rank.
 KindCounts countKinds(const ParticleSet& particles);
 
 const char* kindName(int kind);

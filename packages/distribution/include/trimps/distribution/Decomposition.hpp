@@ -1,0 +1,55 @@
+//! \file Decomposition.hpp
+//! Which rank owns which part of the plane: one axis-aligned box per rank, the boxes tiling the
+//! plane, computed by Zoltan2's multi-jagged partitioner from weighted particle coordinates.
+#pragma once
+
+#include <vector>
+
+#include "trimps/distribution/Collective.hpp"
+#include "trimps/particles/ParticleSet.hpp"
+
+namespace trimps {
+
+//! A half-open box [lower, upper) per axis; boxes on the outside of the partition reach to
+//! +-infinity, so every point of the plane has exactly one owner.
+struct Box {
+  double lower[spaceDim];
+  double upper[spaceDim];
+  bool contains(const double* point) const;
+  //! Euclidean distance from point to the box (0 inside).
+  double distance(const double* point) const;
+};
+
+//! Computational weight of a particle of each kind, for the load balance: fluid and wall particles
+//! carry a PPE unknown and the pressure gradient; dummy particles only take part in the neighbour
+//! search and the number density.
+struct ParticleWeights {
+  double fluid = 1.0;
+  double wall = 1.0;
+  double dummy = 0.5;
+  double of(int kind) const;
+};
+
+class Decomposition {
+ public:
+  //! One rank: the whole plane.
+  Decomposition();
+
+  //! Collective: partitions the owned particles of every rank into comm.getSize() boxes of about
+  //! equal total weight (Zoltan2 multi-jagged, boxes kept). Deterministic for a given input and
+  //! rank count. Box r belongs to rank r.
+  static Decomposition partition(const ParticleSet& particles, const ParticleWeights& weights, const Comm& comm);
+
+  //! The rank whose box holds the point.
+  int ownerOf(double x, double y) const;
+  const std::vector<Box>& boxes() const { return boxes_; }
+  int numRanks() const { return static_cast<int>(boxes_.size()); }
+
+ private:
+  std::vector<Box> boxes_;
+};
+
+//! Collective: max over ranks of the owned weight, divided by the mean (1 is perfect balance).
+double loadImbalance(const ParticleSet& particles, const ParticleWeights& weights, const Comm& comm);
+
+}  // namespace trimps

@@ -1,0 +1,82 @@
+//! \file DistributedParticles.hpp
+//! The particle set of one rank in a distributed run: the particles inside the rank's box of the
+//! decomposition (owned, sorted by global id), then ghost copies of the other ranks' particles
+//! within the halo width of the box (sorted by owner, then global id).
+//!
+//! Life cycle per step: redistribute() at the start (rebalance when needed, migrate particles that
+//! left their box, rebuild the ghosts and the Halo); then the stepper refreshes ghost fields through
+//! halo() as kernels need them. Between two redistributions a particle may move at most half the
+//! skin (halo width minus the largest radius) for the ghosts to cover every neighbour: the stepper
+//! checks this.
+#pragma once
+
+#include <vector>
+
+#include "trimps/distribution/Decomposition.hpp"
+#include "trimps/distribution/Halo.hpp"
+#include "trimps/particles/ParticleSet.hpp"
+
+namespace trimps {
+
+struct DistributionOptions {
+  double haloWidth = 0.0;            //!< [m]: the largest radius of influence plus the skin
+  double imbalanceThreshold = 1.1;   //!< repartition when loadImbalance exceeds this
+  ParticleWeights weights;
+};
+
+//! What one redistribution did (global counts).
+struct RedistributionReport {
+  bool rebalanced = false;
+  long long migrated = 0;   //!< particles that changed owner
+  long long ghosts = 0;     //!< ghost copies over all ranks
+  double imbalance = 1.0;   //!< after the redistribution
+};
+
+//! Bytes this rank has sent, by purpose.
+struct CommunicationVolume {
+  long long migration = 0;    //!< particles moving to a new owner
+  long long ghostBuild = 0;   //!< ghost copies sent when the halo is rebuilt
+  long long haloRefresh = 0;  //!< ghost field refreshes
+};
+
+class DistributedParticles {
+ public:
+  //! Collective. all: every particle of the case, the same on every rank, with global ids 0..N-1.
+  //! Each rank keeps an even block of ids, the ranks partition them, migrate and build ghosts.
+  DistributedParticles(const ParticleSet& all, Teuchos::RCP<const Comm> comm, const DistributionOptions& options);
+
+  //! Collective: repartitions when the imbalance exceeds the threshold, migrates particles that
+  //! left their rank's box, rebuilds ghosts and halo. Invalidates earlier ghost indices.
+  RedistributionReport redistribute();
+
+  ParticleSet& particles() { return particles_; }
+  const ParticleSet& particles() const { return particles_; }
+  const Halo& halo() const { return halo_; }
+  const Decomposition& decomposition() const { return decomposition_; }
+  const DistributionOptions& options() const { return options_; }
+  Teuchos::RCP<const Comm> comm() const { return comm_; }
+  long long globalCount() const { return globalCount_; }
+  CommunicationVolume communicationVolume() const;
+
+  //! Collective: this rank's share of the particles in global-id order, as contiguous blocks of
+  //! ids (rank 0 the lowest), for output whose layout must not depend on the rank count.
+  HostParticles ownedInGlobalIdOrder() const;
+
+  //! Collective: throws std::runtime_error on every rank unless the owned particles hold every
+  //! global id 0..N-1 exactly once (no particle lost or duplicated).
+  void checkGlobalIds() const;
+
+ private:
+  void migrate(RedistributionReport& report);
+  void buildGhosts(RedistributionReport& report);
+
+  Teuchos::RCP<const Comm> comm_;
+  DistributionOptions options_;
+  Decomposition decomposition_;
+  ParticleSet particles_;
+  Halo halo_;
+  long long globalCount_ = 0;
+  CommunicationVolume volume_;
+};
+
+}  // namespace trimps

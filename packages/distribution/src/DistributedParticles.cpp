@@ -1,0 +1,260 @@
+//! \file DistributedParticles.cpp
+//! Migration and ghost construction send whole particles as packed records through a
+//! Tpetra::Distributor; ghost refreshes go through the Halo's Tpetra::Import.
+#include "trimps/distribution/DistributedParticles.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <Tpetra_Distributor.hpp>
+#include <Tpetra_Export.hpp>
+
+namespace trimps {
+
+static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible,
+              "DistributedParticles packs particle fields on the host");
+
+namespace {
+
+//! One particle as it travels between ranks: every field, plus the rank that sent it. Integers are
+//! exact in a double up to 2^53.
+struct Record {
+  double x, y, u, v, pressure, numberDensity;
+  int kind, freeSurface;
+  long long id;
+  int sender;
+};
+constexpr size_t valuesPerRecord = 10;
+
+Record recordOf(const ParticleSet& p, int i, int sender) {
+  return Record{p.position(i, 0), p.position(i, 1), p.velocity(i, 0), p.velocity(i, 1), p.pressure(i),
+                p.numberDensity(i), p.kind(i), p.freeSurface(i), p.globalId(i), sender};
+}
+
+void pack(const Record& r, double* out) {
+  out[0] = r.x;
+  out[1] = r.y;
+  out[2] = r.u;
+  out[3] = r.v;
+  out[4] = r.pressure;
+  out[5] = r.numberDensity;
+  out[6] = r.kind;
+  out[7] = r.freeSurface;
+  out[8] = static_cast<double>(r.id);
+  out[9] = r.sender;
+}
+
+Record unpack(const double* in) {
+  return Record{in[0], in[1], in[2], in[3], in[4], in[5], static_cast<int>(in[6]), static_cast<int>(in[7]),
+                static_cast<long long>(in[8]), static_cast<int>(in[9])};
+}
+
+void store(const Record& r, ParticleSet& p, int i) {
+  p.position(i, 0) = r.x;
+  p.position(i, 1) = r.y;
+  p.velocity(i, 0) = r.u;
+  p.velocity(i, 1) = r.v;
+  p.pressure(i) = r.pressure;
+  p.numberDensity(i) = r.numberDensity;
+  p.kind(i) = r.kind;
+  p.freeSurface(i) = r.freeSurface;
+  p.globalId(i) = r.id;
+}
+
+//! Sends each record to its destination rank; returns the records received (in no particular
+//! order) and adds the bytes sent to volume.
+std::vector<Record> sendRecords(const Comm& comm, const std::vector<std::pair<int, Record>>& outgoing,
+                                long long& volume) {
+  std::vector<int> destinations;
+  std::vector<double> exports;
+  destinations.reserve(outgoing.size());
+  exports.reserve(outgoing.size() * valuesPerRecord);
+  for (const auto& [rank, record] : outgoing) {
+    destinations.push_back(rank);
+    exports.resize(exports.size() + valuesPerRecord);
+    pack(record, exports.data() + exports.size() - valuesPerRecord);
+  }
+  Tpetra::Distributor distributor(Teuchos::rcpFromRef(comm));
+  const size_t numImports = distributor.createFromSends(Teuchos::ArrayView<const int>(destinations));
+  std::vector<double> imports(numImports * valuesPerRecord);
+  distributor.doPostsAndWaits(Teuchos::ArrayView<const double>(exports), valuesPerRecord,
+                              Teuchos::ArrayView<double>(imports));
+  volume += static_cast<long long>(exports.size() * sizeof(double));
+  std::vector<Record> received(numImports);
+  for (size_t k = 0; k < numImports; ++k) received[k] = unpack(imports.data() + k * valuesPerRecord);
+  return received;
+}
+
+}  // namespace
+
+DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<const Comm> comm,
+                                           const DistributionOptions& options)
+    : comm_(comm), options_(options) {
+  const int n = all.size();
+  globalCount_ = n;
+  if (!(options_.haloWidth > 0.0)) throw std::invalid_argument("DistributedParticles: halo width must be positive");
+  {  // every rank holds the same set, so this check fails on all of them together
+    std::vector<char> seen(n, 0);
+    for (int i = 0; i < n; ++i) {
+      const long long id = all.globalId(i);
+      if (id < 0 || id >= n || seen[id]) {
+        std::ostringstream msg;
+        msg << "DistributedParticles: global ids must be 0.." << n - 1 << ", each once; particle " << i << " has " << id;
+        throw std::invalid_argument(msg.str());
+      }
+      seen[id] = 1;
+    }
+  }
+  // Start from an even block of ids per rank, then partition that by coordinates.
+  const int ranks = comm_->getSize(), rank = comm_->getRank();
+  const long long first = static_cast<long long>(n) * rank / ranks;
+  const long long last = static_cast<long long>(n) * (rank + 1) / ranks;
+  std::vector<int> mine;
+  for (int i = 0; i < n; ++i)
+    if (all.globalId(i) >= first && all.globalId(i) < last) mine.push_back(i);
+  std::sort(mine.begin(), mine.end(), [&](int a, int b) { return all.globalId(a) < all.globalId(b); });
+  particles_ = ParticleSet(static_cast<int>(mine.size()));
+  for (size_t k = 0; k < mine.size(); ++k) store(recordOf(all, mine[k], rank), particles_, static_cast<int>(k));
+
+  RedistributionReport report;
+  decomposition_ = Decomposition::partition(particles_, options_.weights, *comm_);
+  migrate(report);
+  buildGhosts(report);
+}
+
+RedistributionReport DistributedParticles::redistribute() {
+  RedistributionReport report;
+  migrate(report);
+  report.imbalance = loadImbalance(particles_, options_.weights, *comm_);
+  if (report.imbalance > options_.imbalanceThreshold) {
+    decomposition_ = Decomposition::partition(particles_, options_.weights, *comm_);
+    migrate(report);
+    report.rebalanced = true;
+    report.imbalance = loadImbalance(particles_, options_.weights, *comm_);
+  }
+  buildGhosts(report);
+#ifndef NDEBUG
+  checkGlobalIds();
+#endif
+  return report;
+}
+
+void DistributedParticles::migrate(RedistributionReport& report) {
+  const int rank = comm_->getRank();
+  const int numOwned = particles_.numOwned;
+  std::vector<Record> kept;
+  std::vector<std::pair<int, Record>> leaving;
+  kept.reserve(numOwned);
+  for (int i = 0; i < numOwned; ++i) {
+    const int owner = decomposition_.ownerOf(particles_.position(i, 0), particles_.position(i, 1));
+    if (owner == rank) kept.push_back(recordOf(particles_, i, rank));
+    else leaving.emplace_back(owner, recordOf(particles_, i, rank));
+  }
+  report.migrated += globalSum(*comm_, static_cast<long long>(leaving.size()));
+  if (comm_->getSize() > 1) {
+    std::stable_sort(leaving.begin(), leaving.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto arrived = sendRecords(*comm_, leaving, volume_.migration);
+    kept.insert(kept.end(), arrived.begin(), arrived.end());
+  }
+  std::sort(kept.begin(), kept.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
+  ParticleSet owned(static_cast<int>(kept.size()));
+  for (size_t k = 0; k < kept.size(); ++k) store(kept[k], owned, static_cast<int>(k));
+  particles_ = owned;
+}
+
+void DistributedParticles::buildGhosts(RedistributionReport& report) {
+  const int rank = comm_->getRank(), ranks = comm_->getSize();
+  const int numOwned = particles_.numOwned;
+  std::vector<Record> ghosts;
+  if (ranks > 1) {
+    std::vector<std::pair<int, Record>> copies;
+    for (int q = 0; q < ranks; ++q) {
+      if (q == rank) continue;
+      const Box& box = decomposition_.boxes()[q];
+      for (int i = 0; i < numOwned; ++i) {
+        const double point[2] = {particles_.position(i, 0), particles_.position(i, 1)};
+        if (box.distance(point) < options_.haloWidth) copies.emplace_back(q, recordOf(particles_, i, rank));
+      }
+    }
+    ghosts = sendRecords(*comm_, copies, volume_.ghostBuild);
+    std::sort(ghosts.begin(), ghosts.end(), [](const Record& a, const Record& b) {
+      return a.sender != b.sender ? a.sender < b.sender : a.id < b.id;
+    });
+  }
+  report.ghosts += globalSum(*comm_, static_cast<long long>(ghosts.size()));
+
+  ParticleSet local(numOwned + static_cast<int>(ghosts.size()));
+  local.numOwned = numOwned;
+  std::vector<long long> ownedIds(numOwned), ghostIds(ghosts.size());
+  std::vector<int> ghostOwners(ghosts.size());
+  for (int i = 0; i < numOwned; ++i) {
+    store(recordOf(particles_, i, rank), local, i);
+    ownedIds[i] = particles_.globalId(i);
+  }
+  for (size_t g = 0; g < ghosts.size(); ++g) {
+    store(ghosts[g], local, numOwned + static_cast<int>(g));
+    ghostIds[g] = ghosts[g].id;
+    ghostOwners[g] = ghosts[g].sender;
+  }
+  particles_ = local;
+  volume_.haloRefresh += halo_.bytesSent();
+  halo_ = Halo(comm_, ownedIds, ghostIds, ghostOwners);
+}
+
+CommunicationVolume DistributedParticles::communicationVolume() const {
+  CommunicationVolume v = volume_;
+  v.haloRefresh += halo_.bytesSent();
+  return v;
+}
+
+HostParticles DistributedParticles::ownedInGlobalIdOrder() const {
+  using MultiVector = Tpetra::MultiVector<double>;
+  const auto blocks = Teuchos::rcp(new Tpetra::Map<>(static_cast<Tpetra::global_size_t>(globalCount_), 0, comm_));
+  const auto& owned = halo_.ownedMap();
+  MultiVector source(owned, 9, false), target(blocks, 9, false);
+  {
+    auto s = source.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (int i = 0; i < particles_.numOwned; ++i) {
+      double values[valuesPerRecord];
+      pack(recordOf(particles_, i, 0), values);
+      for (int c = 0; c < 9; ++c) s(i, c) = values[c];
+    }
+  }
+  Tpetra::Export<> exporter(owned, blocks);
+  target.doExport(source, exporter, Tpetra::INSERT);
+  const int n = static_cast<int>(blocks->getNodeNumElements());
+  ParticleSet block(n);
+  auto t = target.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (int i = 0; i < n; ++i) {
+    double values[valuesPerRecord];
+    for (int c = 0; c < 9; ++c) values[c] = t(i, c);
+    values[9] = 0.0;
+    store(unpack(values), block, i);
+  }
+  return copyToHost(block);
+}
+
+void DistributedParticles::checkGlobalIds() const {
+  std::ostringstream problem;
+  const long long total = globalSum(*comm_, static_cast<long long>(particles_.numOwned));
+  long long lowest = globalCount_, highest = -1;
+  bool sorted = true;  // owned particles are kept in increasing id order, so a local duplicate is adjacent
+  for (int i = 0; i < particles_.numOwned; ++i) {
+    if (i > 0 && particles_.globalId(i) <= particles_.globalId(i - 1)) sorted = false;
+    lowest = std::min(lowest, particles_.globalId(i));
+    highest = std::max(highest, particles_.globalId(i));
+  }
+  lowest = -globalMaximum(*comm_, -lowest);
+  highest = globalMaximum(*comm_, highest);
+  // Unique ids in [0, N) with N of them in total: none lost, none duplicated.
+  const bool unique = !anyRank(*comm_, !sorted) && halo_.ownedMap()->isOneToOne();
+  if (total != globalCount_ || lowest < 0 || highest >= globalCount_ || !unique) {
+    problem << "DistributedParticles: particle ids corrupted: " << total << " owned particles for " << globalCount_
+            << " ids, ids in [" << lowest << ", " << highest << "]" << (unique ? "" : ", some id owned twice");
+    throw std::runtime_error(problem.str());
+  }
+}
+
+}  // namespace trimps

@@ -1,0 +1,15 @@
+# A small dam break for the rank-agreement test: about 1100 particles, 150 steps. The water front
+# runs across the tank, so on 2 and 3 ranks particles cross rank boundaries every few steps and
+# the load balance shifts (summary.json counts migrations and rebalances).
+trimps:
+  method: CMPS-HS
+  particles: {spacing: 0.008}
+  time: {end: 0.15, dt: 1.0e-3}
+  geometry:
+    tank: {x max: 0.4, height: 0.24}
+    fluid:
+      water: {x min: 0.0, x max: 0.16, y min: 0.0, y max: 0.2}
+  probes:
+    left wall: {x: -0.004, y: 0.02, kind: wall}
+    right wall: {x: 0.404, y: 0.02, kind: wall}
+  output: {snapshot interval: 0.05}
