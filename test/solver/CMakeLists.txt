@@ -9,7 +9,7 @@ set(solver_test_sources PoissonSystemTest.cpp PressureSolverTest.cpp PressureSig
 trimps_add_gtest(test_solver
   SOURCES ${solver_test_sources}
   LIBS trimps_solver
-  RANKS 1 2 3
+  RANKS 1 2 3 4
   LABELS unit)
 target_include_directories(test_solver PRIVATE ${PROJECT_SOURCE_DIR}/test/operator)
 set_source_files_properties(${solver_test_sources} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")

@@ -170,7 +170,10 @@ SectionSpec buildSchema() {
                  real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only",
                       0.0),
                  real("probe interval", "0.0", "simulated time between probe rows [s]; 0: every step", 0.0),
-                 real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0)};
+                 real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0),
+                 boolean("step log", "true",
+                         "write steps.csv: one row per step with dt, PPE iterations and residual, surface, "
+                         "collision and isolated particle counts, migrations, ghosts and load imbalance")};
 
   SectionSpec belos = section("Belos", "Belos CG parameters, passed through (defaults: Convergence Tolerance 1e-8, "
                              "Maximum Iterations 500, residual scaled by the norm of the right-hand side).",

@@ -166,6 +166,8 @@ RunStatus Simulation::run() {
 
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<ProbeWriter> probeFile;
+  std::unique_ptr<ProbeWriter> stepLog;
+  const bool logSteps = output.get<bool>("step log");
   auto writeSnapshot = [&] {
     const double t0 = wall();
     snapshots->write(distributed_->ownedInGlobalIdOrder(), time_);
@@ -178,6 +180,14 @@ RunStatus Simulation::run() {
     std::vector<std::string> names;
     for (const auto& p : probes_) names.push_back(p.name);
     probeFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/probes.csv", names);
+    if (logSteps) {
+      stepLog = std::make_unique<ProbeWriter>(
+          outputDirectory_ + "/steps.csv",
+          std::vector<std::string>{"step", "dt", "ppe iterations", "ppe relative residual", "surface particles",
+                                   "collisions", "isolated particles", "migrated particles", "ghost particles",
+                                   "load imbalance", "rebalanced"},
+          100);
+    }
   });
   snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
   stepper_->updateNumberDensity();
@@ -190,13 +200,25 @@ RunStatus Simulation::run() {
     while (time_ < end * (1.0 - 1.0e-12)) {
       report = step();
       const double t0 = wall();
-      if (reached(time_, nextProbe, report.dt)) {
-        const auto values = probePressures();
-        agreeOnFailure(*comm_, [&] {
-          if (writer) probeFile->record(time_, values);
-        });
+      const bool probeRow = reached(time_, nextProbe, report.dt);
+      std::vector<double> probeValues;
+      if (probeRow) {
+        probeValues = probePressures();
         while (reached(time_, nextProbe, report.dt)) nextProbe += probeInterval > 0.0 ? probeInterval : report.dt;
       }
+      // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
+      agreeOnFailure(*comm_, [&] {
+        if (stepLog) {
+          stepLog->record(time_, {static_cast<double>(statistics_.steps), report.dt,
+                                  static_cast<double>(report.solve.iterations), report.solve.relativeResidual,
+                                  static_cast<double>(report.freeSurfaceParticles), static_cast<double>(report.collisions),
+                                  static_cast<double>(report.assembly.isolatedParticles),
+                                  static_cast<double>(report.distribution.migrated),
+                                  static_cast<double>(report.distribution.ghosts), report.distribution.imbalance,
+                                  report.distribution.rebalanced ? 1.0 : 0.0});
+        }
+        if (writer && probeRow) probeFile->record(time_, probeValues);
+      });
       stepper_->phaseTimes().output += wall() - t0;
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
       if (reached(time_, nextSnapshot, report.dt) || last) {
@@ -220,6 +242,7 @@ RunStatus Simulation::run() {
   try {
     agreeOnFailure(*comm_, [&] {
       if (probeFile) probeFile->flush();
+      if (stepLog) stepLog->flush();
     });
   } catch (const std::exception& e) {
     if (writer) std::cerr << "trimps: could not write the probes: " << e.what() << "\n";
