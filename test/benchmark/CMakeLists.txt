@@ -3,6 +3,7 @@
 # add_test); run it with
 #   cmake --build <build> --target benchmark          (1 rank, TRIMPS_BENCHMARK_ARGS)
 #   cmake --build <build> --target benchmark_np2      (mpiexec -n 2)
+#   cmake --build <build> --target benchmark_scaling  (strong scaling, 1 vs 2 ranks, see below)
 # or directly: <build>/test/benchmark/trimps_benchmark --help
 add_executable(trimps_benchmark Benchmark.cpp)
 target_link_libraries(trimps_benchmark PRIVATE trimps_driver)
@@ -27,5 +28,42 @@ if(TRIMPS_MPIEXEC)
     DEPENDS trimps_benchmark
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "mpiexec -n 2 trimps_benchmark ${TRIMPS_BENCHMARK_ARGS}"
+    USES_TERMINAL VERBATIM)
+endif()
+
+# Strong scaling: scaling.py (/usr/bin/python3, standard library only) runs
+# `trimps_benchmark --scaling ${TRIMPS_BENCHMARK_SCALING_ARGS}` with mpiexec -n 1 and then -n 2 (one
+# after the other; keep the machine otherwise idle), and prints ms/step by phase (max over ranks),
+# speed-up t1/t2 and efficiency t1/(2 t2) overall and per phase, PPE iterations, load imbalance, and
+# per rank: owned and ghost particles, bytes sent per step for migration, ghost build, ghost
+# refreshes and an estimate of the PPE matrix-vector imports. Default case: l0 = 0.146/230 m
+# (105800 fluid, 116872 particles), 3 warm-up steps (reported separately) + 20 measured steps,
+# each rank count run TRIMPS_BENCHMARK_SCALING_REPEAT times (interleaved), the fastest kept. Before
+# each run the script waits for the machine to be idle, and it reports the CPU share other
+# processes took during each run ("foreign CPU").
+# Results: <build>/test/benchmark/benchmark_scaling.csv (one row per rank count, with speedup_* and
+# efficiency_* columns), benchmark_scaling_np<n>.csv and benchmark_scaling_np<n>_ranks.csv.
+#   cmake --build <build> --target benchmark_scaling
+#   cmake -DTRIMPS_BENCHMARK_SCALING_ARGS="--steps;40;--warmup;5" <build>   (to change the run)
+# By hand: /usr/bin/python3 test/benchmark/scaling.py --benchmark <build>/test/benchmark/trimps_benchmark
+#   --mpiexec mpirun --mpiexec-flags="--allow-run-as-root --oversubscribe" --ranks 1,2 -- --steps 20
+set(TRIMPS_BENCHMARK_SCALING_ARGS "--steps;20;--warmup;3"
+    CACHE STRING "Arguments of trimps_benchmark --scaling for the benchmark_scaling target (a CMake list)")
+set(TRIMPS_BENCHMARK_SCALING_REPEAT 3
+    CACHE STRING "benchmark_scaling: runs per rank count, interleaved; the fastest of each is reported")
+
+if(TRIMPS_MPIEXEC AND TRIMPS_PYTHON3)
+  string(REPLACE ";" " " benchmark_mpiexec_flags "${TRIMPS_MPIEXEC_FLAGS}")
+  add_custom_target(benchmark_scaling
+    COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scaling.py
+            --benchmark $<TARGET_FILE:trimps_benchmark>
+            --mpiexec ${TRIMPS_MPIEXEC} --numproc-flag=${MPIEXEC_NUMPROC_FLAG}
+            --mpiexec-flags=${benchmark_mpiexec_flags} --ranks 1,2
+            --repeat ${TRIMPS_BENCHMARK_SCALING_REPEAT}
+            --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmark_scaling.csv
+            -- ${TRIMPS_BENCHMARK_SCALING_ARGS}
+    DEPENDS trimps_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/scaling.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "strong scaling: trimps_benchmark --scaling ${TRIMPS_BENCHMARK_SCALING_ARGS} on 1 and 2 ranks"
     USES_TERMINAL VERBATIM)
 endif()

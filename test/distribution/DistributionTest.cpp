@@ -264,14 +264,12 @@ TEST(DistributedParticles, OwnedInGlobalIdOrderGivesContiguousBlocks) {
   const HostParticles block = d.ownedInGlobalIdOrder();
   const long long n = d.globalCount();
   const int size = world()->getSize(), rank = world()->getRank();
-  const long long first = globalSum(*world(), 0LL);  // (a collective, to keep the ranks in step)
-  (void)first;
   long long before = 0;
-  std::vector<long long> sizes(size, 0), all_sizes(size);
+  std::vector<long long> sizes(size, 0), allSizes(size);
   sizes[rank] = block.size();
-  Teuchos::reduceAll(*world(), Teuchos::REDUCE_SUM, size, sizes.data(), all_sizes.data());
-  for (int r = 0; r < rank; ++r) before += all_sizes[r];
-  EXPECT_EQ(std::accumulate(all_sizes.begin(), all_sizes.end(), 0LL), n);
+  Teuchos::reduceAll(*world(), Teuchos::REDUCE_SUM, size, sizes.data(), allSizes.data());
+  for (int r = 0; r < rank; ++r) before += allSizes[r];
+  EXPECT_EQ(std::accumulate(allSizes.begin(), allSizes.end(), 0LL), n);
   for (int k = 0; k < block.size(); ++k) {
     const long long id = block.globalId(k);
     ASSERT_EQ(id, before + k);
