@@ -68,11 +68,28 @@ def main():
     probes_many = np.loadtxt(os.path.join(parallel[0], "probes.csv"), delimiter=",", skiprows=1, ndmin=2)
     probe_difference = np.abs(probes_one - probes_many).max()
     with open(os.path.join(parallel[0], "summary.json")) as f:
-        distribution = json.load(f)["distribution"]
+        summary = json.load(f)
+    distribution = summary["distribution"]
+    # Sensors: pressures and forces within PRESSURE_TOL of their column's largest value, lengths
+    # (surface gauges, surge front) within POSITION_TOL.
+    sensor_file = os.path.join(serial, "sensors.csv")
+    sensor_report = ""
+    if os.path.exists(sensor_file):
+        lengths = {s["name"] for s in summary["sensors"] if s["type"] in ("wave gauge", "surge front")}
+        one_s = np.genfromtxt(sensor_file, delimiter=",", names=True, deletechars="", replace_space=" ")
+        many_s = np.genfromtxt(os.path.join(parallel[0], "sensors.csv"), delimiter=",", names=True, deletechars="", replace_space=" ")
+        for name in one_s.dtype.names[1:]:
+            difference = np.nanmax(np.abs(one_s[name] - many_s[name]))
+            if not np.array_equal(np.isnan(one_s[name]), np.isnan(many_s[name])):
+                failures.append(f"sensor '{name}' is nan at different times")
+            limit = position_tolerance if name in lengths else pressure_tolerance * np.nanmax(np.abs(one_s[name]))
+            sensor_report += f"; sensor '{name}' {difference:.2e}"
+            if not difference <= limit:
+                failures.append(f"sensor '{name}' differs by {difference:.3e} > {limit:.3e}")
     print(f"1 vs {ranks} ranks over {len(ones)} snapshots: max |dp| = {worst['pressure']:.3e} Pa "
           f"(max p {scale:.1f} Pa, relative {worst['pressure'] / scale:.2e}), max |dr| = {worst['coordinates']:.3e} m, "
           f"max |du| = {worst['velocity']:.3e} m/s, max probe difference {probe_difference:.3e} Pa; "
-          f"{distribution['migrated particles']} migrations, {distribution['rebalances']} rebalances")
+          f"{distribution['migrated particles']} migrations, {distribution['rebalances']} rebalances{sensor_report}")
     if not worst["pressure"] <= pressure_tolerance * scale:
         failures.append(f"pressures differ by more than {pressure_tolerance} of the largest pressure")
     if not worst["coordinates"] <= position_tolerance:
@@ -83,6 +100,7 @@ def main():
         failures.append(f"only {distribution['migrated particles']} migrations (the case must exercise >= {min_migrated})")
 
     files_a = sorted(glob.glob(os.path.join(parallel[0], "snapshots", "*.h5"))) + [os.path.join(parallel[0], "probes.csv")]
+    files_a += [p for p in (os.path.join(parallel[0], "sensors.csv"),) if os.path.exists(p)]
     for a in files_a:
         b = a.replace(parallel[0], parallel[1])
         if not filecmp.cmp(a, b, shallow=False):

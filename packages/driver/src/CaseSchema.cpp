@@ -165,11 +165,39 @@ SectionSpec buildSchema() {
   probes.keys = {real("x", "", "x of the point [m]"), real("y", "", "y of the point [m]"),
                  choice("kind", "any", "which particles may be chosen", {"any", "fluid", "wall"})};
 
+  SectionSpec pressureSensors = section(
+      "pressure sensors",
+      "Named wall pressure sensors, like a laboratory transducer: a point on a wall surface (within l0/2 of an "
+      "inner face) and a radius. sensors.csv gets two columns: '<name> raw', the pressure of the nearest wall "
+      "particle, and '<name> average', the (1 - r/R)^2-weighted mean over the wall and fluid particles within "
+      "the radius.",
+      false, SectionKind::Collection);
+  pressureSensors.keys = {real("x", "", "x of the sensor's centre [m]"), real("y", "", "y of the sensor's centre [m]"),
+                          positive("radius", "", "radius R of the averaging disc [m], at least the spacing")};
+  SectionSpec forceSensors = section(
+      "force sensors",
+      "Named wall segments: sensors.csv gets '<name>', the pressure force on the segment per unit width [N/m] "
+      "(the sum of p l0 over the wall particles of its surface layer), positive when it pushes the wall outward.",
+      false, SectionKind::Collection);
+  forceSensors.keys = {real("x0", "", "x of the segment's first end [m]"), real("y0", "", "y of the first end [m]"),
+                       real("x1", "", "x of the second end [m]"), real("y1", "", "y of the second end [m]")};
+  SectionSpec waveGauges = section(
+      "wave gauges", "Named surface gauges: sensors.csv gets '<name>', the highest fluid surface (the top of the "
+                     "highest fluid particle, y + l0/2) within l0 of x [m]; empty (nan) where no water is.",
+      false, SectionKind::Collection);
+  waveGauges.keys = {real("x", "", "x of the gauge [m], inside the tank")};
+  SectionSpec surgeFront = section(
+      "surge front", "The leading edge of the fluid body moving in +x: sensors.csv gets 'surge front' [m], the "
+                     "right edge (x + l0/2) of the run of l0-wide columns holding fluid that starts at the fluid's "
+                     "left end; an empty stretch of 2 l0 or more ends it, so splash ahead of the front is ignored.");
+  surgeFront.keys = {boolean("enabled", "false", "track the surge front")};
+
   SectionSpec output = section("output", "What is written, and how often.");
   output.keys = {text("directory", "output", "run directory (the command line's --output overrides it)"),
                  real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only",
                       0.0),
-                 real("probe interval", "0.0", "simulated time between probe rows [s]; 0: every step", 0.0),
+                 real("probe interval", "0.0",
+                      "simulated time between rows of probes.csv and sensors.csv [s]; 0: every step", 0.0),
                  real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0),
                  boolean("step log", "true",
                          "write steps.csv: one row per step with dt, PPE iterations and residual, surface, "
@@ -205,8 +233,9 @@ SectionSpec buildSchema() {
       real("wall weight", "1.0", "load-balance weight of a wall particle", 0.0),
       real("dummy weight", "0.5", "load-balance weight of a dummy particle (no PPE row, no gradient)", 0.0)};
 
-  root.sections = {physics, particles, kernel, surface, collision, pressure, time, geometry, probes, output, solver,
-                   distribution};
+  root.sections = {physics,   particles,        kernel,        surface,     collision,   pressure,
+                   time,      geometry,         probes,        pressureSensors, forceSensors, waveGauges,
+                   surgeFront, output,          solver,        distribution};
   return root;
 }
 
@@ -434,14 +463,17 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     }
     blocks.push_back(block);
   }
-  // Probe names become CSV column names next to "time".
-  const auto& probes = c.sublist("probes");
-  for (auto it = probes.begin(); it != probes.end(); ++it) {
-    const std::string& name = probes.name(it);
-    const std::string path = std::string(caseRootName) + "/probes/" + name;
-    if (name == "time") fail(source, path, "a probe cannot be named 'time' (the first column of probes.csv)");
-    if (name.find_first_of(",\"\r\n") != std::string::npos) {
-      fail(source, path, "a probe name cannot contain a comma, a double quote or a line break");
+  // Probe and sensor names become CSV column names next to "time".
+  for (const char* section : {"probes", "pressure sensors", "force sensors", "wave gauges"}) {
+    const auto& items = c.sublist(section);
+    for (auto it = items.begin(); it != items.end(); ++it) {
+      const std::string& name = items.name(it);
+      const std::string path = std::string(caseRootName) + "/" + section + "/" + name;
+      if (name == "time") fail(source, path, "cannot be named 'time' (the first column of the CSV file)");
+      if (name == "surge front") fail(source, path, "cannot be named 'surge front' (that column is the front's)");
+      if (name.find_first_of(",\"\r\n") != std::string::npos) {
+        fail(source, path, "a name cannot contain a comma, a double quote or a line break");
+      }
     }
   }
   const auto& time = c.sublist("time");

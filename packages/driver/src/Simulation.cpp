@@ -53,7 +53,9 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
     // Every rank generates the whole case, then keeps its share; the generated set is freed here.
     const ParticleSet all = buildInitialParticles(case_);
     counts_ = countKinds(all);
-    probes_ = chooseProbes(case_, copyToHost(all), options_.caseSource);
+    const HostParticles initial = copyToHost(all);
+    probes_ = chooseProbes(case_, initial, options_.caseSource);
+    sensors_ = Sensors(case_, initial, options_.caseSource);
     const auto& d = case_.sublist("distribution");
     DistributionOptions distribution;
     distribution.haloWidth = parameters_.largestRadius() + d.get<double>("halo skin") * parameters_.spacing;
@@ -167,6 +169,7 @@ RunStatus Simulation::run() {
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<ProbeWriter> probeFile;
   std::unique_ptr<ProbeWriter> stepLog;
+  std::unique_ptr<ProbeWriter> sensorFile;
   const bool logSteps = output.get<bool>("step log");
   auto writeSnapshot = [&] {
     const double t0 = wall();
@@ -180,6 +183,7 @@ RunStatus Simulation::run() {
     std::vector<std::string> names;
     for (const auto& p : probes_) names.push_back(p.name);
     probeFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/probes.csv", names);
+    if (!sensors_.empty()) sensorFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/sensors.csv", sensors_.columnNames());
     if (logSteps) {
       stepLog = std::make_unique<ProbeWriter>(
           outputDirectory_ + "/steps.csv",
@@ -201,9 +205,10 @@ RunStatus Simulation::run() {
       report = step();
       const double t0 = wall();
       const bool probeRow = reached(time_, nextProbe, report.dt);
-      std::vector<double> probeValues;
+      std::vector<double> probeValues, sensorValues;
       if (probeRow) {
         probeValues = probePressures();
+        if (!sensors_.empty()) sensorValues = this->sensorValues();
         while (reached(time_, nextProbe, report.dt)) nextProbe += probeInterval > 0.0 ? probeInterval : report.dt;
       }
       // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
@@ -218,6 +223,7 @@ RunStatus Simulation::run() {
                                   report.distribution.rebalanced ? 1.0 : 0.0});
         }
         if (writer && probeRow) probeFile->record(time_, probeValues);
+        if (sensorFile && probeRow) sensorFile->record(time_, sensorValues);
       });
       stepper_->phaseTimes().output += wall() - t0;
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
@@ -243,6 +249,7 @@ RunStatus Simulation::run() {
     agreeOnFailure(*comm_, [&] {
       if (probeFile) probeFile->flush();
       if (stepLog) stepLog->flush();
+      if (sensorFile) sensorFile->flush();
     });
   } catch (const std::exception& e) {
     if (writer) std::cerr << "trimps: could not write the probes: " << e.what() << "\n";
@@ -315,6 +322,19 @@ void Simulation::writeSummary() const {
     probe.set("particle x", p.particleX).set("particle y", p.particleY);
     probes.push(probe);
   }
+  JsonValue sensors = JsonValue::array();
+  for (const auto& p : sensors_.pressureSensors()) {
+    sensors.push(JsonValue::object().set("name", p.name).set("type", "pressure").set("x", p.x).set("y", p.y)
+                     .set("radius", p.radius).set("face", p.face).set("raw particle id", p.wallParticle));
+  }
+  for (const auto& f : sensors_.forceSensors()) {
+    sensors.push(JsonValue::object().set("name", f.name).set("type", "force").set("face", f.face)
+                     .set("wall particles", static_cast<long long>(f.wallParticles.size())));
+  }
+  for (const auto& g : sensors_.waveGauges()) {
+    sensors.push(JsonValue::object().set("name", g.name).set("type", "wave gauge").set("x", g.x));
+  }
+  if (sensors_.tracksSurgeFront()) sensors.push(JsonValue::object().set("name", "surge front").set("type", "surge front"));
   JsonValue summary = JsonValue::object();
   summary.set("case", options_.caseSource)
       .set("method", method_.name)
@@ -331,7 +351,8 @@ void Simulation::writeSummary() const {
       .set("ppe", ppe)
       .set("phase seconds", phaseSeconds)
       .set("options", options)
-      .set("probes", probes);
+      .set("probes", probes)
+      .set("sensors", sensors);
   writeJsonFile(outputDirectory_ + "/summary.json", summary);
 }
 

@@ -12,6 +12,7 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include "trimps/driver/Probes.hpp"
+#include "trimps/driver/Sensors.hpp"
 #include "trimps/driver/TimeStepper.hpp"
 
 namespace trimps {
@@ -68,6 +69,9 @@ class Simulation {
   const DistributedParticles& distributedParticles() const { return *distributed_; }
   //! Collective: the probes' current pressures, in probe order.
   std::vector<double> probePressures() const;
+  //! The case's sensors; sensorValues() (collective) evaluates them now, in columnNames() order.
+  const Sensors& sensors() const { return sensors_; }
+  std::vector<double> sensorValues() const { return sensors_.evaluate(distributed_->particles(), *comm_); }
   const MpsParameters& parameters() const { return parameters_; }
   const Teuchos::ParameterList& validatedCase() const { return case_; }
   const std::vector<Probe>& probes() const { return probes_; }
@@ -90,6 +94,7 @@ class Simulation {
   std::unique_ptr<DistributedParticles> distributed_;
   KindCounts counts_;
   std::vector<Probe> probes_;
+  Sensors sensors_;
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<TimeStepper> stepper_;
   std::string outputDirectory_;

@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""Validation: the Martin & Moyce (1952) dam break with CMPS-HS at l0 = a/20.
+
+usage: check_dam_break.py TRIMPS CASE.yaml RUN_DIR [--data martin_moyce_1952.csv] [trimps options ...]
+Runs TRIMPS on CASE (examples/dam_break/martin_moyce.yaml) into RUN_DIR at l0 = a/20 on one rank,
+with the options after the fixed arguments passed on (e.g. --set physics/gravity=-19.62 to see
+the test fail), and checks, printing every measured value against its limit:
+
+1. The surge front stays in the band -8 % <= (Z_sim - Z_exp)/Z_exp <= +23 % at every data point
+   with T <= 3 (13 points; the run interpolated at the data's T).
+2. The fluid particle count of the last snapshot equals the first's, and every position and
+   velocity in it is finite; no fluid particle is more than l0 outside the tank.
+3. The front is monotonically non-decreasing up to T = 3 within one l0: no row lies more than l0
+   behind the largest front before it (the leading edge may jitter by a particle, not retreat).
+
+Basis of the band (measured with examples/dam_break/resolution_study.sh; README, "Dam break"):
+- The computed front runs ahead of Martin & Moyce's, at every spacing and with every method. It
+  agrees at the first point (T = 0.41: -3 % to +1 %), leads by +14 to +19 % at T = 0.84-1.43 and
+  by +5 to +11 % at T = 3. A delay of dT ~ 0.17-0.26 on the run's clock brings every run within
+  about 3 % RMS of the data, and the late front speed dZ/dT matches (1.35-1.46 against the data's
+  1.36): the gap is an offset in time, not a wrong speed. That is the known effect of the
+  experiment's release (the column is freed by a gate or diaphragm that takes time to clear, so
+  the measured front starts late; the model's column is released at once), and it cannot be
+  removed by refining: the lead grows from a/10 to a/40 and converges (a/20 to a/40 changes the
+  largest deviation by about 1 point).
+- Upper bound +23 %: the largest converged deviation (a/40, any method: +19.1 to +19.5 %), plus one
+  spacing of front discretisation at the CI spacing relative to the front where that maximum
+  occurs (l0/a = 0.05 against Z = 1.44 at T = 1.19: 3.5 %).
+- Lower bound -8 %: the computed front is never behind the data by more than 3 % at any spacing
+  (the first point, where the front has moved only 0.1a), less one spacing at that point
+  (0.05/1.11 = 4.5 %). The release delay puts the data behind, never ahead, of an instantaneous
+  release, so the band is deliberately asymmetric.
+- It fails for a wrong gravity: with g = 19.62 m/s^2 (--set physics/gravity=-19.62; T still uses
+  9.81) the front leads by up to about +45 %; with g = 4.905 m/s^2 it falls behind by up to
+  about -25 %.
+Wall time about 5 s on one core (800 fluid particles, about 460 steps).
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+A = 0.05715            # column width [m] (2.25 in)
+G = 9.81               # the experiment's gravity, used for T whatever the run's gravity
+T_MAX = 3.0            # data points compared
+BAND = (-0.08, 0.23)   # relative deviation allowed, see the docstring
+SPACING = A / 20       # the CI spacing
+DT_CAP = 5.0e-4        # the case's step cap at a/20 (the Courant limit takes over once it moves)
+TANK_X_MAX = 6 * A     # the case's tank (walls at x = 0 and 6a, floor at y = 0), pinned here too
+
+
+def read_data(path):
+    with open(path) as f:
+        rows = [r for r in csv.reader(line for line in f if not line.startswith("#")) if r]
+    assert rows[0] == ["T", "Z"], f"{path}: header {rows[0]}"
+    return np.array([[float(v) for v in r] for r in rows[1:]])
+
+
+def snapshot(path):
+    with h5py.File(path, "r") as f:
+        return f["kind"][:], f["coordinates"][:], f["velocity"][:], float(f.attrs["time"])
+
+
+def main():
+    args = sys.argv[1:]
+    if len(args) < 3:
+        sys.exit(__doc__)
+    trimps, case, run_dir = args[:3]
+    extra = args[3:]
+    data_path = os.path.join(os.path.dirname(os.path.abspath(case)), "martin_moyce_1952.csv")
+    if extra[:1] == ["--data"]:
+        data_path, extra = extra[1], extra[2:]
+    data = read_data(data_path)
+
+    command = [trimps, case, "--output", run_dir, "--quiet",
+               "--set", f"particles/spacing={SPACING!r}", "--set", f"time/dt={DT_CAP!r}",
+               "--set", "geometry/tank/x min=0.0", "--set", f"geometry/tank/x max={TANK_X_MAX!r}",
+               "--set", "output/snapshot interval=0"] + extra
+    print(" ".join(command), flush=True)
+    completed = subprocess.run(command)
+    if completed.returncode != 0:
+        sys.exit(f"FAIL: trimps exited with {completed.returncode}")
+
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(run_dir, "sensors.csv")) as f:
+        rows = list(csv.reader(f))
+    column = rows[0].index("surge front")
+    history = np.array([[float(r[0]), float(r[column])] for r in rows[1:] if r])
+    l0 = summary["options"]["spacing"]
+    scale = math.sqrt(2.0 * G / A)
+    T, Z = history[:, 0] * scale, history[:, 1] / A   # x_wall = 0 in the case
+    failures = []
+
+    # 1. The band.
+    points = data[data[:, 0] <= T_MAX]
+    if T[-1] < points[-1, 0]:
+        failures.append(f"the run ends at T = {T[-1]:.2f}, before the last data point T = {points[-1, 0]}")
+    if not np.all(np.isfinite(Z)):
+        failures.append("the surge front has non-finite values")
+    relative = (np.interp(points[:, 0], T, Z) - points[:, 1]) / points[:, 1]
+    print(f"surge front against Martin & Moyce, band {100 * BAND[0]:+.0f} % .. {100 * BAND[1]:+.0f} %:")
+    for (Te, Ze), r in zip(points, relative):
+        inside = BAND[0] <= r <= BAND[1]
+        print(f"  T = {Te:4.2f}  Z_exp = {Ze:4.2f}  Z_sim = {Ze * (1 + r):5.3f}  {100 * r:+6.1f} %"
+              f"{'' if inside else '  OUT OF BAND'}")
+        if not inside:
+            failures.append(f"front at T = {Te}: {100 * r:+.1f} % outside {100 * BAND[0]:+.0f}..{100 * BAND[1]:+.0f} %")
+
+    # 2. Particles kept, finite, inside the tank.
+    snapshots = sorted(os.listdir(os.path.join(run_dir, "snapshots")))
+    kind0, _, _, _ = snapshot(os.path.join(run_dir, "snapshots", snapshots[0]))
+    kind, position, velocity, time = snapshot(os.path.join(run_dir, "snapshots", snapshots[-1]))
+    fluid0, fluid = int(np.count_nonzero(kind0 == 0)), int(np.count_nonzero(kind == 0))
+    print(f"fluid particles: {fluid0} at t = 0, {fluid} at t = {time:.4f} s (summary: {summary['particles']['fluid']})")
+    if not (fluid == fluid0 == summary["particles"]["fluid"]):
+        failures.append(f"fluid particle count changed: {fluid0} -> {fluid}")
+    finite = np.all(np.isfinite(position)) and np.all(np.isfinite(velocity))
+    print(f"positions and velocities finite: {bool(finite)}")
+    if not finite:
+        failures.append("non-finite positions or velocities in the last snapshot")
+    xf, yf = position[kind == 0, 0], position[kind == 0, 1]
+    outside = np.count_nonzero((xf < -l0) | (xf > TANK_X_MAX + l0) | (yf < -l0))
+    print(f"fluid particles more than l0 outside the tank: {outside} (x in [{xf.min():.4f}, {xf.max():.4f}], "
+          f"y >= {yf.min():.4f}; walls at x = 0 and {TANK_X_MAX:.4f}, floor y = 0)")
+    if outside:
+        failures.append(f"{outside} fluid particles left the tank")
+
+    # 3. Monotonic up to T = 3 within one l0.
+    early = history[T <= T_MAX, 1]
+    retreat = float(np.max(np.maximum.accumulate(early) - early)) if len(early) else 0.0
+    print(f"largest retreat of the front below its running maximum up to T = {T_MAX}: {retreat * 1e3:.3f} mm "
+          f"(limit l0 = {l0 * 1e3:.3f} mm)")
+    if retreat > l0 * (1 + 1e-9):
+        failures.append(f"the front retreats by {retreat:.5f} m > l0 before T = {T_MAX}")
+
+    print(f"run: {summary['steps']} steps, {summary['wall time']:.1f} s wall, {summary['method']}, l0 = {l0} m")
+    if failures:
+        print("FAIL:\n  " + "\n  ".join(failures))
+        sys.exit(1)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
