@@ -45,7 +45,7 @@ trimps_add_layer(solver
   SOURCES solver/src/PressureSolver.cpp
   DEPENDS operator)
 trimps_add_layer(io
-  SOURCES io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp
+  SOURCES io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
   DEPENDS particles)
 trimps_add_layer(driver
   SOURCES driver/src/CaseSchema.cpp driver/src/CaseSetup.cpp driver/src/Probes.cpp

@@ -21,7 +21,7 @@ constexpr int exitUsage = 2;
 constexpr int exitRunFailed = 3;
 
 const char* usage =
-    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet]\n"
+    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview]\n"
     "       trimps --describe-case     print the case-file reference (Markdown)\n"
     "       trimps --help\n"
     "\n"
@@ -30,6 +30,8 @@ const char* usage =
     "--set time/end=0.5 --set solver/Belos/Maximum\\ Iterations=200.\n"
     "Writes DIR (default: the case's output/directory): particles.xdmf + snapshots/*.h5\n"
     "(open the .xdmf in ParaView), probes.csv and summary.json.\n"
+    "--preview writes only the initial particles (snapshot 0 and preview.png, coloured by kind)\n"
+    "and exits: check a case before running it.\n"
     "Exit codes: 0 success, 2 bad input (nothing written), 3 failed run.\n"
     "In parallel: mpirun -np N trimps CASE.yaml\n";
 
@@ -40,6 +42,7 @@ struct CommandLine {
   bool quiet = false;
   bool help = false;
   bool describe = false;
+  bool preview = false;
 };
 
 CommandLine parse(int argc, char** argv) {
@@ -53,6 +56,7 @@ CommandLine parse(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") c.help = true;
     else if (arg == "--describe-case") c.describe = true;
     else if (arg == "--quiet") c.quiet = true;
+    else if (arg == "--preview") c.preview = true;
     else if (arg == "--output" || arg == "-o") c.outputDirectory = value(arg);
     else if (arg == "--set") c.overrides.push_back(value(arg));
     else if (arg.rfind("--", 0) == 0) throw trimps::CaseError("unknown option " + arg);
@@ -96,6 +100,11 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
               << ", " << counts.fluid << " fluid + " << counts.wall << " wall + " << counts.dummy
               << " dummy particles, " << comm->getSize() << " rank(s), output in "
               << std::filesystem::absolute(simulation->outputDirectory()).string() << std::endl;
+  }
+  if (command.preview) {
+    const std::string png = simulation->preview();
+    if (root) std::cout << "trimps: preview written: " << std::filesystem::absolute(png).string() << std::endl;
+    return exitSuccess;
   }
   const trimps::RunStatus status = simulation->run();
   if (root) {

@@ -642,6 +642,36 @@ def np2_bad_input(ctx):
     bad_input(ctx, with_value("time/dt", 0.0), contains=["trimps/time/dt", "> 0"], ranks=2)
 
 
+def preview(ctx):
+    """--preview writes snapshot 0, its index and a PNG of the initial particles, runs no step, and the
+    picture and the snapshot do not depend on the rank count."""
+    outputs = {}
+    for ranks in (1, 2):
+        out = f"preview-np{ranks}"
+        result = ctx.trimps(hydrostatic_args(ctx) + ["--output", out, "--preview"], ranks=ranks)
+        check(result.returncode == 0, f"{ranks} rank(s): exit code {result.returncode}, expected 0")
+        png = ctx.path(out, "preview.png")
+        check(f"preview written: {png}" in result.stdout, f"no 'preview written' line naming {png}")
+        found = listing(ctx.path(out))
+        expected = {"preview.png", "particles.xdmf", "snapshots", os.path.join("snapshots", "snapshot_000000.h5")}
+        check(found == expected, f"{ranks} rank(s): wrote {sorted(found)}, expected {sorted(expected)} (no step, no summary)")
+        with open(png, "rb") as f:
+            data = f.read()
+        check(data[:8] == b"\x89PNG\r\n\x1a\n", "preview.png is not a PNG")
+        width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+        check(100 <= width <= 1600 and 100 <= height <= 1200, f"preview.png is {width} x {height} pixels")
+        with open(ctx.path(out, "snapshots", "snapshot_000000.h5"), "rb") as f:
+            outputs[ranks] = (data, f.read())
+    check(outputs[1][0] == outputs[2][0], "preview.png differs between 1 and 2 ranks")
+    check(outputs[1][1] == outputs[2][1], "the preview snapshot differs between 1 and 2 ranks")
+
+
+def preview_bad_input(ctx):
+    bad_input(ctx, with_value("time/dt", 0.0), args=["--preview"], contains=["trimps/time/dt", "> 0"])
+
+
+register("preview", preview, labels=["mpi"])
+register("preview_bad_input", preview_bad_input)
 register("np2_valid_run", np2_valid_run, labels=["mpi"])
 register("np2_bad_input", np2_bad_input, labels=["mpi"])
 

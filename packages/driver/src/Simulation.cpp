@@ -8,10 +8,13 @@
 #include <iostream>
 #include <sstream>
 
+#include <Teuchos_CommHelpers.hpp>
+
 #include "trimps/driver/CaseError.hpp"
 #include "trimps/driver/CaseSchema.hpp"
 #include "trimps/distribution/Collective.hpp"
 #include "trimps/driver/CaseSetup.hpp"
+#include "trimps/io/PngWriter.hpp"
 #include "trimps/io/ProbeWriter.hpp"
 #include "trimps/io/SnapshotWriter.hpp"
 #include "trimps/io/SummaryWriter.hpp"
@@ -257,6 +260,76 @@ RunStatus Simulation::run() {
   }
   writeSummary();
   return statistics_.status;
+}
+
+std::string Simulation::preview() {
+  stepper_->updateNumberDensity();
+  agreeOnFailure(*comm_, [&] {
+    if (comm_->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
+  });
+  SnapshotWriter snapshots(outputDirectory_, comm_);
+  snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
+
+  // Each rank draws its owned particles into a picture of kind codes; the ranks' pictures merge by
+  // maximum (a code per pixel, ordered so that walls show over dummies over fluid), rank 0 colours it.
+  const ParticleSet& p = distributed_->particles();
+  const auto position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
+  const auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.kind);
+  double lo[2] = {1.0e300, 1.0e300}, hi[2] = {-1.0e300, -1.0e300};
+  for (int i = 0; i < p.numOwned; ++i) {
+    for (int d = 0; d < 2; ++d) {
+      lo[d] = std::min(lo[d], position(i, d));
+      hi[d] = std::max(hi[d], position(i, d));
+    }
+  }
+  const double l0 = parameters_.spacing;
+  for (int d = 0; d < 2; ++d) {
+    lo[d] = globalMinimum(*comm_, lo[d]) - l0;
+    hi[d] = globalMaximum(*comm_, hi[d]) + l0;
+  }
+  const double scale = std::min(1600.0 / (hi[0] - lo[0]), 1200.0 / (hi[1] - lo[1]));  // pixels per metre
+  const int width = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) * scale)));
+  const int height = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) * scale)));
+  std::vector<int> code(static_cast<size_t>(width) * height, 0), merged(code.size(), 0);
+  auto plot = [&](double x, double y, double radius, int value) {
+    const double cx = (x - lo[0]) * scale, cy = (hi[1] - y) * scale;
+    const int r = static_cast<int>(std::ceil(radius));
+    for (int py = static_cast<int>(cy) - r; py <= static_cast<int>(cy) + r; ++py) {
+      for (int px = static_cast<int>(cx) - r; px <= static_cast<int>(cx) + r; ++px) {
+        if (px < 0 || py < 0 || px >= width || py >= height) continue;
+        if ((px + 0.5 - cx) * (px + 0.5 - cx) + (py + 0.5 - cy) * (py + 0.5 - cy) > radius * radius + 0.5) continue;
+        int& c = code[static_cast<size_t>(py) * width + px];
+        c = std::max(c, value);
+      }
+    }
+  };
+  const double dot = std::max(0.8, 0.45 * l0 * scale);
+  for (int i = 0; i < p.numOwned; ++i) {
+    const int value = kind(i) == kindCode(ParticleKind::Wall) ? 3 : kind(i) == kindCode(ParticleKind::Dummy) ? 2 : 1;
+    plot(position(i, 0), position(i, 1), dot, value);
+  }
+  if (comm_->getRank() == 0) {  // markers: a cross per probe and pressure sensor, larger than a particle
+    auto cross = [&](double x, double y) {
+      const int arm = static_cast<int>(std::max(6.0, 1.5 * dot));
+      for (int k = -arm; k <= arm; ++k) {
+        plot(x + k / scale, y + k / scale, 1.2, 4);
+        plot(x + k / scale, y - k / scale, 1.2, 4);
+      }
+    };
+    for (const auto& probe : probes_) cross(probe.x, probe.y);
+    for (const auto& sensor : sensors_.pressureSensors()) cross(sensor.x, sensor.y);
+  }
+  Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, static_cast<int>(code.size()), code.data(), merged.data());
+  const std::string path = outputDirectory_ + "/preview.png";
+  agreeOnFailure(*comm_, [&] {
+    if (comm_->getRank() != 0) return;
+    static const std::uint8_t colours[5][3] = {{255, 255, 255}, {40, 110, 215}, {165, 165, 165}, {195, 55, 40}, {0, 0, 0}};
+    std::vector<std::uint8_t> rgb(code.size() * 3);
+    for (size_t k = 0; k < merged.size(); ++k)
+      for (int c = 0; c < 3; ++c) rgb[3 * k + c] = colours[merged[k]][c];
+    writePng(path, width, height, rgb);
+  });
+  return path;
 }
 
 void Simulation::writeSummary() const {

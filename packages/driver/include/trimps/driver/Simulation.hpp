@@ -59,6 +59,11 @@ class Simulation {
   //! failure). Returns how the run ended.
   RunStatus run();
 
+  //! Collective: writes the initial particles — snapshot 0 with its XDMF index, and preview.png,
+  //! the particles coloured by kind (fluid blue, wall red, dummy grey) with probes and sensors
+  //! marked in black — into the output directory, and runs no step. Returns the PNG's path.
+  std::string preview();
+
   //! One step without output; returns its report. Applies the solver failure policy: with
   //! "abort" a non-converged solve sets the status to SolverFailed and throws std::runtime_error.
   StepReport step();
