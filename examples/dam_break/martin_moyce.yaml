@@ -6,7 +6,7 @@
 # and the three methods at l0 = a/10, a/20, a/40 with examples/dam_break/resolution_study.sh.
 #
 # Every length is a whole multiple of a/40 (= 1.42875 mm), so l0 = a/10, a/20 or a/40 fits with
-# --set particles/spacing=... alone. The tank is 6a long, so the front (Z ~ 4.5 at T = 3.5) never
+# --set particles/spacing=... alone. The tank is 6a long, so the front (Z ~ 4.8 at T = 3.5) never
 # reaches the right wall during the run, and 3a high, above anything the collapsing column throws up.
 trimps:
   method: CMPS-HS

@@ -6,7 +6,7 @@
 # Ranks: set TRIMPS_RANKS=N to run each case on N MPI ranks.
 # Writes OUTPUT_ROOT/<method>/a<N>/ (N = a/l0), OUTPUT_ROOT/surge_front_<method>.png and .csv,
 # OUTPUT_ROOT/deviation_<method>.csv and the merged OUTPUT_ROOT/deviation_table.csv.
-# About 3 minutes on one core (a/40 takes about 45 s per method).
+# About 1.5 minutes on one core (a/40: about 25 s per method, a/20: 4 s, a/10: 1 s).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}

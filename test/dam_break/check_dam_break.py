@@ -6,33 +6,38 @@ Runs TRIMPS on CASE (examples/dam_break/martin_moyce.yaml) into RUN_DIR at l0 = 
 with the options after the fixed arguments passed on (e.g. --set physics/gravity=-19.62 to see
 the test fail), and checks, printing every measured value against its limit:
 
-1. The surge front stays in the band -8 % <= (Z_sim - Z_exp)/Z_exp <= +23 % at every data point
-   with T <= 3 (13 points; the run interpolated at the data's T).
+1. The surge front stays in the band -9 % <= (Z_sim - Z_exp)/Z_exp <= +24 % at every data point
+   with T <= 3 (13 points; the run interpolated at the data's T), and its speed dZ/dT over
+   1.9 <= T <= 3 (least-squares slopes of the run's rows and of the 7 data points there) is within
+   11 % of the data's (1.35).
 2. The fluid particle count of the last snapshot equals the first's, and every position and
    velocity in it is finite; no fluid particle is more than l0 outside the tank.
 3. The front is monotonically non-decreasing up to T = 3 within one l0: no row lies more than l0
    behind the largest front before it (the leading edge may jitter by a particle, not retreat).
 
-Basis of the band (measured with examples/dam_break/resolution_study.sh; README, "Dam break"):
-- The computed front runs ahead of Martin & Moyce's, at every spacing and with every method. It
-  agrees at the first point (T = 0.41: -3 % to +1 %), leads by +14 to +19 % at T = 0.84-1.43 and
-  by +5 to +11 % at T = 3. A delay of dT ~ 0.17-0.26 on the run's clock brings every run within
-  about 3 % RMS of the data, and the late front speed dZ/dT matches (1.35-1.46 against the data's
-  1.36): the gap is an offset in time, not a wrong speed. That is the known effect of the
-  experiment's release (the column is freed by a gate or diaphragm that takes time to clear, so
-  the measured front starts late; the model's column is released at once), and it cannot be
-  removed by refining: the lead grows from a/10 to a/40 and converges (a/20 to a/40 changes the
-  largest deviation by about 1 point).
-- Upper bound +23 %: the largest converged deviation (a/40, any method: +19.1 to +19.5 %), plus one
-  spacing of front discretisation at the CI spacing relative to the front where that maximum
-  occurs (l0/a = 0.05 against Z = 1.44 at T = 1.19: 3.5 %).
-- Lower bound -8 %: the computed front is never behind the data by more than 3 % at any spacing
-  (the first point, where the front has moved only 0.1a), less one spacing at that point
-  (0.05/1.11 = 4.5 %). The release delay puts the data behind, never ahead, of an instantaneous
-  release, so the band is deliberately asymmetric.
-- It fails for a wrong gravity: with g = 19.62 m/s^2 (--set physics/gravity=-19.62; T still uses
-  9.81) the front leads by up to about +45 %; with g = 4.905 m/s^2 it falls behind by up to
-  about -25 %.
+Basis (measured with examples/dam_break/resolution_study.sh, MPS, CMPS and CMPS-HS at l0 = a/10,
+a/20, a/40; the table is in the README, "Dam break"):
+- Every computed front runs ahead of Martin & Moyce's from T = 0.84 on. At the first point
+  (T = 0.41, the front has moved 0.1a) the runs are at -4.3 % to +0.6 %; the lead is largest at
+  T = 1.19 (+14.2 % to +20.3 %) and falls to +3.7 % to +10.4 % at T = 2.98. Delaying each run's
+  clock by dT = 0.175-0.265 (9-14 ms) leaves only 2.8-3.2 % RMS, and the front speed over
+  1.9 <= T <= 3 agrees with the data's (1.27-1.42 against 1.35, -6.0 % to +5.2 %): the gap is an
+  offset in time, not a wrong speed. That is what a release that is not instantaneous (as it is in
+  the model) does to the measured front, and refining does not remove it: the lead grows from a/10
+  to a/40 and converges (largest deviation, CMPS-HS: +14.2, +18.1, +20.3 %; MPS +17.4, +19.0,
+  +19.5 %). The band therefore pins the model's measured lead; it does not claim agreement with the
+  experiment to within it.
+- Band: from the least to the largest deviation measured at any spacing with any method, widened
+  by one spacing of front discretisation at this test's l0 (the front is resolved to a particle,
+  l0/a = 0.05) at the point where each extreme occurs: -4.3 % - 0.05/1.11 = -8.8 % -> -9 %;
+  +20.3 % + 0.05/1.44 = +23.8 % -> +24 %. This test's run (CMPS-HS, a/20) measures -1.6 % .. +18.1 %.
+- Speed: the largest measured deviation (6.0 %) plus twice the standard error of the data's own
+  slope (0.031, 2.3 %): 10.6 % -> 11 %. A release delay shifts the front in time but leaves this
+  speed alone, so this part of the comparison needs no allowance for it.
+- It fails for a wrong gravity (the run's; T keeps g = 9.81), measured by hand at a/20:
+  g x 2 (--set physics/gravity=-19.62): 12 of 13 points out of the band (+64 % at worst), speed
+  +63 %; g x 1.25: 5 points out (+28 %), speed +19 %; g x 0.75: inside the band (-7.7 % at
+  worst) but speed -19 %; g x 0.5: 9 points out (-25 %), speed -38 %.
 Wall time about 5 s on one core (800 fluid particles, about 460 steps).
 """
 import csv
@@ -48,7 +53,9 @@ import numpy as np
 A = 0.05715            # column width [m] (2.25 in)
 G = 9.81               # the experiment's gravity, used for T whatever the run's gravity
 T_MAX = 3.0            # data points compared
-BAND = (-0.08, 0.23)   # relative deviation allowed, see the docstring
+BAND = (-0.09, 0.24)   # relative deviation allowed, see the docstring
+SPEED_WINDOW = (1.9, 3.0)
+SPEED_TOLERANCE = 0.11  # relative, on dZ/dT over SPEED_WINDOW
 SPACING = A / 20       # the CI spacing
 DT_CAP = 5.0e-4        # the case's step cap at a/20 (the Courant limit takes over once it moves)
 TANK_X_MAX = 6 * A     # the case's tank (walls at x = 0 and 6a, floor at y = 0), pinned here too
@@ -111,6 +118,16 @@ def main():
               f"{'' if inside else '  OUT OF BAND'}")
         if not inside:
             failures.append(f"front at T = {Te}: {100 * r:+.1f} % outside {100 * BAND[0]:+.0f}..{100 * BAND[1]:+.0f} %")
+
+    window = (data[:, 0] >= SPEED_WINDOW[0]) & (data[:, 0] <= SPEED_WINDOW[1])
+    rows_in = (T >= SPEED_WINDOW[0]) & (T <= SPEED_WINDOW[1])
+    speed_exp = np.polyfit(data[window, 0], data[window, 1], 1)[0]
+    speed_sim = np.polyfit(T[rows_in], Z[rows_in], 1)[0] if np.count_nonzero(rows_in) >= 2 else math.nan
+    speed_dev = speed_sim / speed_exp - 1.0
+    print(f"front speed dZ/dT over {SPEED_WINDOW[0]} <= T <= {SPEED_WINDOW[1]}: {speed_sim:.3f} against "
+          f"{speed_exp:.3f} ({100 * speed_dev:+.1f} %, limit +-{100 * SPEED_TOLERANCE:.0f} %)")
+    if not abs(speed_dev) <= SPEED_TOLERANCE:
+        failures.append(f"front speed {100 * speed_dev:+.1f} % off the data's")
 
     # 2. Particles kept, finite, inside the tank.
     snapshots = sorted(os.listdir(os.path.join(run_dir, "snapshots")))
