@@ -48,6 +48,6 @@ trimps_add_layer(io
   SOURCES io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
   DEPENDS particles)
 trimps_add_layer(driver
-  SOURCES driver/src/CaseSchema.cpp driver/src/CaseSetup.cpp driver/src/Probes.cpp
+  SOURCES driver/src/CaseSchema.cpp driver/src/CaseSetup.cpp driver/src/Geometry.cpp driver/src/Probes.cpp
           driver/src/Sensors.cpp driver/src/TimeStepper.cpp driver/src/Simulation.cpp
   DEPENDS solver io)

@@ -51,7 +51,8 @@ CASE_OUTPUT = "case-output"  # the base case's output/directory, relative to the
 # Every section of the schema, as --describe-case must name them.
 SECTIONS = ["trimps", "trimps/physics", "trimps/particles", "trimps/kernel", "trimps/free surface",
             "trimps/collision", "trimps/pressure", "trimps/time", "trimps/geometry",
-            "trimps/geometry/tank", "trimps/geometry/fluid", "trimps/probes", "trimps/output",
+            "trimps/geometry/tank", "trimps/geometry/fluid", "trimps/geometry/walls",
+            "trimps/geometry/obstacles", "trimps/geometry/fluid polygons", "trimps/probes", "trimps/output",
             "trimps/solver", "trimps/solver/Belos", "trimps/solver/MueLu"]
 
 # The hydrostatic example shrunk to l0 = 2 cm: a 10 x 14 tank holding 10 x 10 fluid particles,
@@ -91,6 +92,10 @@ class CheckFailed(Exception):
 # --- helpers ----------------------------------------------------------------------------------------
 
 def yaml_scalar(value):
+    if isinstance(value, (list, tuple)):  # a flow sequence: [x0, y0, x1, y1]
+        return "[" + ", ".join(yaml_scalar(v) for v in value) + "]"
+    if isinstance(value, float) and value != value:
+        return ".nan"
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (int, float)):
@@ -354,6 +359,90 @@ bad_case("unknown_muelu_key", lambda: with_value("solver/MueLu/smoother: typ", "
 bad_case("muelu_key_wrong_type", lambda: with_value("solver/MueLu/coarse: max size", 10.5),
          contains=["trimps/solver/MueLu/coarse: max size:", "expected a value of type int"])
 
+
+# General geometry (geometry/walls, obstacles, fluid polygons): degenerate or overlapping shapes.
+WALLS = "trimps/geometry/walls/w/points"
+bad_case("wall_too_few_points", lambda: with_value("geometry/walls/w", {"points": [0.05, 0.05]}),
+         contains=[WALLS, "at least 2 points"], both_ways=True)
+bad_case("wall_odd_coordinates", lambda: with_value("geometry/walls/w", {"points": [0.05, 0.05, 0.1]}),
+         contains=[WALLS, "odd number of coordinates"])
+bad_case("wall_zero_length_segment",
+         lambda: with_value("geometry/walls/w", {"points": [0.05, 0.15, 0.1, 0.15, 0.1, 0.15]}),
+         contains=[WALLS, "zero-length segment", "(0.1, 0.15)"])
+bad_case("wall_self_intersecting",
+         lambda: with_value("geometry/walls/w", {"points": [0.05, 0.12, 0.15, 0.18, 0.15, 0.12, 0.05, 0.18],
+                                                 "closed": True}),
+         contains=[WALLS, "intersects itself"])
+bad_case("wall_folds_back", lambda: with_value("geometry/walls/w", {"points": [0.05, 0.15, 0.15, 0.15, 0.1, 0.15]}),
+         contains=[WALLS, "folds back", "(0.15, 0.15)"])
+bad_case("wall_points_not_a_list", lambda: with_value("geometry/walls/w", {"points": "left wall"}),
+         contains=[WALLS, "expected a list of real numbers"])
+bad_case("wall_non_finite_coordinate", lambda: with_value("geometry/walls/w", {"points": [0.05, float("nan"), 0.1, 0.1]}),
+         contains=[WALLS], any_of=[["must be finite", "expected a list of real numbers"]])
+bad_case("obstacle_zero_area",
+         lambda: with_value("geometry/obstacles/rock", {"points": [0.05, 0.15, 0.1, 0.15, 0.15, 0.15]}),
+         contains=["trimps/geometry/obstacles/rock/points"], any_of=[["zero area", "folds back"]])
+
+
+def overlapping_obstacles():
+    case = base_case()
+    section_of(case, "geometry")["obstacles"] = {
+        "a": {"points": [0.04, 0.12, 0.12, 0.12, 0.12, 0.18]},
+        "b": {"points": [0.1, 0.11, 0.16, 0.11, 0.16, 0.17, 0.1, 0.17]}}
+    return case
+
+
+bad_case("obstacles_overlapping", overlapping_obstacles,
+         contains=["trimps/geometry/obstacles/b", "overlaps obstacle 'a'"])
+bad_case("fluid_polygon_overlaps_block",
+         lambda: with_value("geometry/fluid polygons/p", {"points": [0.05, 0.05, 0.15, 0.05, 0.15, 0.15]}),
+         contains=["trimps/geometry/fluid polygons/p", "overlaps fluid block 'water'"])
+
+
+def fluid_behind_wall():
+    case = base_case()
+    geometry = section_of(case, "geometry")
+    # Upwards at x = 0.1 with the fluid on its left: everything right of it is behind the wall.
+    geometry["walls"] = {"dam": {"points": [0.1, 0.1, 0.1, 0.2]}}
+    geometry["fluid polygons"] = {"pool": {"points": [0.12, 0.12, 0.2, 0.12, 0.2, 0.2, 0.12, 0.2]}}
+    return case
+
+
+bad_case("fluid_polygon_behind_wall", fluid_behind_wall,
+         contains=["trimps/geometry/fluid polygons/pool", "holds no fluid particle"])
+bad_case("geometry_without_walls", lambda: with_value("geometry/tank/enabled", False),
+         contains=["trimps/geometry", "has no wall"])
+
+
+def set_bad_list(ctx):
+    bad_input(ctx, base_case(), args=["--set", "geometry/walls/w/points=0.1, 0.2"], names_file=False,
+              contains=["--set geometry/walls/w/points=0.1, 0.2", "expected a list of real numbers"])
+
+
+register("set_bad_list", set_bad_list)
+
+
+def geometry_run(ctx):
+    """A slope, an obstacle and a fluid polygon below a still-water level: a valid two-step run whose
+    particle counts add up, with a pressure sensor on the slope."""
+    case = base_case()
+    geometry = section_of(case, "geometry")
+    geometry["walls"] = {"beach": {"points": [0.1, 0.0, 0.2, 0.05]}}
+    geometry["obstacles"] = {"rock": {"points": [0.02, 0.0, 0.06, 0.0, 0.04, 0.02]}}
+    geometry["fluid polygons"] = {"sea": {"points": [0.0, 0.1, 0.2, 0.1, 0.2, 0.2, 0.0, 0.2], "still water level": 0.14}}
+    geometry["fluid"]["water"] = {"x min": 0.06, "x max": 0.2, "y min": 0.0, "y max": 0.1}
+    case["trimps"]["pressure sensors"] = {"slope": {"x": 0.16, "y": 0.03, "radius": 0.04}}
+    ctx.write_case(case)
+    result = ctx.trimps([ctx.path("case.yaml"), "--output", ctx.path("run")])
+    check(result.returncode == 0, f"exit code {result.returncode}: {result.stderr[-500:]}")
+    summary = load_summary(ctx, "run")
+    counts = summary.get("particles", {})
+    check(counts.get("fluid", 0) > 0 and counts.get("wall", 0) > 0 and counts.get("dummy", 0) > 0,
+          f"particle counts {counts}")
+    check(counts.get("total") == counts["fluid"] + counts["wall"] + counts["dummy"], f"particle counts {counts}")
+
+
+register("geometry_run", geometry_run)
 
 # Files that cannot be read as a case.
 def syntax_error(ctx):

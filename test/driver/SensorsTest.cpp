@@ -142,7 +142,7 @@ TEST(Sensors, PlacementErrorsAreRejectedWithTheSensorNamed) {
   smallRadius.sublist("pressure sensors").sublist("left 2").set("radius", 0.5 * spacing);
   expectRejected(smallRadius, "left 2/radius: 0.004 m is smaller than the spacing");
   auto twoFaces = stillWater("CMPS");
-  twoFaces.sublist("force sensors").sublist("left wall").set("x1", 0.2).set("y1", 0.0);
+  twoFaces.sublist("force sensors").sublist("left wall").set("y0", 0.1).set("x1", 0.2).set("y1", 0.0);
   expectRejected(twoFaces, "force sensors/left wall: the ends lie on different wall faces (left and bottom)");
   auto outsideGauge = stillWater("CMPS");
   outsideGauge.sublist("wave gauges").sublist("middle").set("x", 0.5);

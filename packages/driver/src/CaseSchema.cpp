@@ -5,6 +5,7 @@
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Teuchos_YamlParameterListHelpers.hpp>
+#include <Teuchos_Array.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "trimps/driver/CaseError.hpp"
+#include "trimps/driver/Geometry.hpp"
 #include "trimps/solver/PressureSolver.hpp"
 
 namespace trimps {
@@ -20,7 +22,7 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-enum class ValueType { Real, Integer, Boolean, String };
+enum class ValueType { Real, Integer, Boolean, String, RealList };
 
 struct KeySpec {
   std::string name;
@@ -92,6 +94,9 @@ KeySpec choice(std::string name, std::string def, std::string doc, std::vector<s
 KeySpec text(std::string name, std::string def, std::string doc) {
   return makeKey(std::move(name), ValueType::String, std::move(def), std::move(doc));
 }
+KeySpec realList(std::string name, std::string def, std::string doc) {
+  return makeKey(std::move(name), ValueType::RealList, std::move(def), std::move(doc));
+}
 
 SectionSpec buildSchema() {
   SectionSpec root = section(caseRootName, "A TriMPS case.", true);
@@ -145,20 +150,58 @@ SectionSpec buildSchema() {
                positive("dt", "", "time step [s] (the largest step with courant control)"),
                real("courant number", "0.2", "C of the courant step control", 0.0, true, 1.0)};
 
-  SectionSpec tank = section("tank", "A rectangular tank open at the top: walls at x min, x max and y min.", true);
-  tank.keys = {real("x min", "0.0", "inner face of the left wall [m]"),
+  SectionSpec tank = section("tank",
+                             "A rectangular tank open at the top: walls at x min, x max and y min. It is the wall "
+                             "polyline (x min, y min + height) -> (x min, y min) -> (x max, y min) -> (x max, y min + "
+                             "height) with the fluid on its left. Its required keys are needed only when it is "
+                             "enabled.");
+  tank.keys = {boolean("enabled", "true", "generate the tank (false: walls and obstacles only)"),
+               real("x min", "0.0", "inner face of the left wall [m]"),
                real("x max", "", "inner face of the right wall [m]"),
                real("y min", "0.0", "inner face of the bottom [m]"),
                positive("height", "", "height of the side walls above y min [m]"),
                integer("wall layers", "2", "layers of wall particles (pressure unknowns)", 1, 10),
                integer("dummy layers", "2", "layers of dummy particles behind the walls", 0, 10)};
-  SectionSpec fluid = section("fluid", "Named rectangular blocks of fluid on the tank's particle lattice.", true,
-                    SectionKind::Collection);
+  SectionSpec fluid = section("fluid",
+                              "Named rectangular blocks of fluid on the particle lattice (edges on the lattice). A "
+                              "case needs at least one fluid block or fluid polygon.",
+                              false, SectionKind::Collection);
   fluid.keys = {real("x min", "", "left edge [m]"), real("x max", "", "right edge [m]"),
                 real("y min", "", "bottom edge [m]"), real("y max", "", "top edge [m]")};
-  fluid.minimumItems = 1;
-  SectionSpec geometry = section("geometry", "The tank and the fluid in it.", true);
-  geometry.sections = {tank, fluid};
+  const std::string layersDoc = "layers of wall particles (pressure unknowns)";
+  const std::string dummyDoc = "layers of dummy particles behind the wall particles";
+  SectionSpec walls = section(
+      "walls",
+      "Named wall polylines at any angle, open or closed: wall and dummy particles are the lattice points behind "
+      "each segment within (wall layers + dummy layers) l0 of it (layer k: k l0 <= offset < (k + 1) l0), with "
+      "miter joins at the corners; behind is the side away from the fluid. No fluid is placed behind a wall "
+      "(the side away from the fluid, as far as its closest segment reaches: beyond an open end nothing is behind).",
+      false, SectionKind::Collection);
+  walls.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 2 (3 when closed)"),
+                boolean("closed", "false", "join the last vertex to the first"),
+                choice("fluid side", "left", "the side of the fluid, looking along the polyline from its first vertex",
+                       {"left", "right"}),
+                integer("wall layers", "2", layersDoc, 1, 10), integer("dummy layers", "2", dummyDoc, 0, 10)};
+  SectionSpec obstacles = section(
+      "obstacles",
+      "Named solid obstacles: closed polygons (do not repeat the first vertex) with wall and dummy layers inside "
+      "their edges; no fluid inside: a fluid region around an obstacle fills around it. Obstacles must not overlap "
+      "each other.",
+      false, SectionKind::Collection);
+  obstacles.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
+                    integer("wall layers", "2", layersDoc, 1, 10), integer("dummy layers", "2", dummyDoc, 0, 10)};
+  SectionSpec fluidPolygons = section(
+      "fluid polygons",
+      "Named polygons of fluid: the lattice points inside the polygon and below its still water level that are "
+      "not behind a wall or inside an obstacle. Fluid regions must not overlap each other.",
+      false, SectionKind::Collection);
+  fluidPolygons.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
+                        real("still water level", "inf", "fill only below this height [m] (leave it out to fill the whole polygon)")};
+  SectionSpec geometry = section("geometry", "The walls (tank, wall polylines, obstacles) and the fluid.", true);
+  geometry.keys = {realList("lattice origin", "[0, 0]",
+                            "a corner of the particle lattice [x, y] [m] when the tank is disabled (with the tank "
+                            "enabled the lattice starts at its x min, y min)")};
+  geometry.sections = {tank, fluid, walls, obstacles, fluidPolygons};
 
   SectionSpec probes = section("probes", "Named probes: the particle nearest to (x, y) at t = 0, followed in time.", false,
                      SectionKind::Collection);
@@ -177,7 +220,8 @@ SectionSpec buildSchema() {
   SectionSpec forceSensors = section(
       "force sensors",
       "Named wall segments: sensors.csv gets '<name>', the pressure force on the segment per unit width [N/m] "
-      "(the sum of p l0 over the wall particles of its surface layer), positive when it pushes the wall outward.",
+      "(the mean pressure of the wall particles of its surface layer times the segment's length), positive when "
+      "it pushes the wall outward.",
       false, SectionKind::Collection);
   forceSensors.keys = {real("x0", "", "x of the segment's first end [m]"), real("y0", "", "y of the first end [m]"),
                        real("x1", "", "x of the second end [m]"), real("y1", "", "y of the second end [m]")};
@@ -249,6 +293,7 @@ const char* typeName(ValueType t) {
     case ValueType::Real: return "real";
     case ValueType::Integer: return "integer";
     case ValueType::Boolean: return "boolean";
+    case ValueType::RealList: return "real list";
     default: return "string";
   }
 }
@@ -280,6 +325,33 @@ std::string rangeText(const KeySpec& key) {
 
 [[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& problem) {
   throw CaseError(source + ": " + path + ": " + problem);
+}
+
+// "[a, b, ...]" (brackets required, entries real numbers) -> values.
+bool parseRealList(const std::string& textValue, Teuchos::Array<double>& values) {
+  std::string t = textValue;
+  const auto first = t.find_first_not_of(" \t"), last = t.find_last_not_of(" \t");
+  if (first == std::string::npos || t[first] != '[' || t[last] != ']') return false;
+  t = t.substr(first + 1, last - first - 1);
+  values.clear();
+  if (t.find_first_not_of(" \t") == std::string::npos) return true;
+  std::istringstream in(t);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto a = item.find_first_not_of(" \t"), b = item.find_last_not_of(" \t");
+    if (a == std::string::npos) return false;
+    item = item.substr(a, b - a + 1);
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (...) {
+      return false;
+    }
+    if (used != item.size()) return false;
+    values.push_back(v);
+  }
+  return true;
 }
 
 std::string describeValue(const Teuchos::ParameterEntry& entry) {
@@ -329,6 +401,26 @@ void checkValue(const Teuchos::ParameterEntry& entry, const KeySpec& key, Teucho
       out.set(key.name, value);
       return;
     }
+    case ValueType::RealList: {
+      Teuchos::Array<double> values;
+      if (any.type() == typeid(Teuchos::Array<double>)) values = Teuchos::any_cast<Teuchos::Array<double>>(any);
+      else if (any.type() == typeid(Teuchos::Array<int>)) {
+        for (int v : Teuchos::any_cast<Teuchos::Array<int>>(any)) values.push_back(v);
+      } else if (any.type() == typeid(Teuchos::Array<long long>)) {
+        for (long long v : Teuchos::any_cast<Teuchos::Array<long long>>(any)) values.push_back(static_cast<double>(v));
+      } else if (any.type() == typeid(std::string) && parseRealList(Teuchos::any_cast<std::string>(any), values)) {
+        // a list given as text (--set, XML)
+      } else {
+        fail(source, path, "expected a list of real numbers [x0, y0, x1, y1, ...], got " + got);
+      }
+      for (int k = 0; k < static_cast<int>(values.size()); ++k) {
+        if (!std::isfinite(values[k])) {
+          fail(source, path, "entry " + std::to_string(k) + " must be finite, got " + got);
+        }
+      }
+      out.set(key.name, values);
+      return;
+    }
   }
 }
 
@@ -338,16 +430,34 @@ void setDefault(const KeySpec& key, Teuchos::ParameterList& out) {
     case ValueType::Integer: out.set(key.name, std::stoi(key.defaultValue)); break;
     case ValueType::Boolean: out.set(key.name, key.defaultValue == "true"); break;
     case ValueType::String: out.set(key.name, key.defaultValue); break;
+    case ValueType::RealList: {
+      Teuchos::Array<double> values;
+      parseRealList(key.defaultValue, values);
+      out.set(key.name, values);
+      break;
+    }
   }
+}
+
+// A section whose 'enabled' key is false needs none of its required keys (they are set to zero).
+bool disabled(const Teuchos::ParameterList& in, const std::vector<KeySpec>& keys) {
+  bool hasEnabled = false;
+  for (const auto& k : keys) hasEnabled = hasEnabled || (k.name == "enabled" && k.type == ValueType::Boolean);
+  return hasEnabled && in.isType<bool>("enabled") && !in.get<bool>("enabled");
 }
 
 void validateKeys(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const std::vector<KeySpec>& keys,
                   const std::string& source, const std::string& path) {
+  const bool relaxed = disabled(in, keys);
   for (const auto& key : keys) {
     const std::string keyPath = path + "/" + key.name;
     if (in.isParameter(key.name)) {
       if (in.isSublist(key.name)) fail(source, keyPath, "expected a " + std::string(typeName(key.type)) + " value, got a section");
       checkValue(in.getEntry(key.name), key, out, source, keyPath);
+    } else if (key.defaultValue.empty() && relaxed) {
+      KeySpec zero = key;
+      zero.defaultValue = key.type == ValueType::RealList ? "[]" : (key.type == ValueType::Boolean ? "false" : "0");
+      setDefault(zero, out);
     } else if (key.defaultValue.empty()) {
       fail(source, keyPath, "required key is missing (" + key.doc + ")");
     } else {
@@ -428,11 +538,25 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
   const double l0 = c.sublist("particles").get<double>("spacing");
   const auto& tank = c.sublist("geometry").sublist("tank");
   const std::string tankPath = std::string(caseRootName) + "/geometry/tank";
-  const double x0 = tank.get<double>("x min"), x1 = tank.get<double>("x max");
-  const double y0 = tank.get<double>("y min"), height = tank.get<double>("height");
-  if (!(x1 > x0)) fail(source, tankPath + "/x max", "must be greater than x min (" + std::to_string(x0) + ")");
-  wholeSpacings(x1 - x0, l0, source, tankPath + "/x max");
-  wholeSpacings(height, l0, source, tankPath + "/height");
+  const bool tankEnabled = tank.get<bool>("enabled");
+  double x0 = tank.get<double>("x min"), x1 = tank.get<double>("x max");
+  double y0 = tank.get<double>("y min"), height = tank.get<double>("height");
+  if (tankEnabled) {
+    if (!(x1 > x0)) fail(source, tankPath + "/x max", "must be greater than x min (" + std::to_string(x0) + ")");
+    if (!(height > 0.0)) fail(source, tankPath + "/height", "must be greater than 0");
+    wholeSpacings(x1 - x0, l0, source, tankPath + "/x max");
+    wholeSpacings(height, l0, source, tankPath + "/height");
+  } else {  // blocks on the lattice from geometry/lattice origin, anywhere
+    const auto& origin = c.sublist("geometry").get<Teuchos::Array<double>>("lattice origin");
+    if (origin.size() != 2) {
+      fail(source, std::string(caseRootName) + "/geometry/lattice origin",
+           "expected two coordinates [x, y], got " + std::to_string(origin.size()));
+    }
+    x0 = origin[0];
+    y0 = origin[1];
+    x1 = infinity;
+    height = infinity;
+  }
 
   struct Block { std::string name; double xa, xb, ya, yb; };
   std::vector<Block> blocks;
@@ -445,7 +569,8 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     if (!(block.xb > block.xa)) fail(source, path + "/x max", "must be greater than x min");
     if (!(block.yb > block.ya)) fail(source, path + "/y max", "must be greater than y min");
     const double slack = 1.0e-9 * l0;
-    if (block.xa < x0 - slack || block.xb > x1 + slack || block.ya < y0 - slack || block.yb > y0 + height + slack) {
+    if (tankEnabled &&
+        (block.xa < x0 - slack || block.xb > x1 + slack || block.ya < y0 - slack || block.yb > y0 + height + slack)) {
       std::ostringstream msg;
       msg << "fluid block [" << block.xa << ", " << block.xb << "] x [" << block.ya << ", " << block.yb
           << "] lies outside the tank interior [" << x0 << ", " << x1 << "] x [" << y0 << ", " << y0 + height << "]";
@@ -463,6 +588,8 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     }
     blocks.push_back(block);
   }
+  // Wall polylines, obstacles and fluid polygons; overlaps; fluid regions that hold no particle.
+  checkCaseGeometry(c, source);
   // Probe and sensor names become CSV column names next to "time".
   for (const char* section : {"probes", "pressure sensors", "force sensors", "wave gauges"}) {
     const auto& items = c.sublist(section);
@@ -536,6 +663,14 @@ void setTyped(Teuchos::ParameterList& list, const std::string& name, const std::
       list.set(name, value == "true");
       break;
     case ValueType::String: list.set(name, value); break;
+    case ValueType::RealList: {
+      Teuchos::Array<double> values;
+      if (!parseRealList(value, values)) {
+        throw CaseError("--set " + assignment + ": expected a list of real numbers, e.g. [0, 0.5, 1, 0.5]");
+      }
+      list.set(name, values);
+      break;
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "trimps/driver/CaseError.hpp"
 #include "trimps/driver/CaseSchema.hpp"
+#include "trimps/driver/Geometry.hpp"
 
 namespace trimps {
 
@@ -69,21 +70,36 @@ int ownedIndex(const GlobalIdView::HostMirror& ids, int numOwned, long long id) 
 
 }  // namespace
 
-std::vector<WallFace> tankWallFaces(const Teuchos::ParameterList& c) {
-  const auto& tank = c.sublist("geometry").sublist("tank");
-  const double x0 = tank.get<double>("x min"), x1 = tank.get<double>("x max");
-  const double y0 = tank.get<double>("y min"), top = y0 + tank.get<double>("height");
-  return {{"left", x0, y0, x0, top, -1.0, 0.0}, {"right", x1, y0, x1, top, 1.0, 0.0},
-          {"bottom", x0, y0, x1, y0, 0.0, -1.0}};
+std::vector<WallFace> wallFaces(const Teuchos::ParameterList& c) {
+  // Every wall face of the geometry: the tank's left, right and bottom, wall segments, obstacle edges.
+  std::vector<WallFace> faces;
+  for (const auto& f : geometryFaces(readCaseGeometry(c))) {
+    faces.push_back({f.name, f.a.x, f.a.y, f.b.x, f.b.y, f.normal.x, f.normal.y});
+  }
+  return faces;
 }
 
 Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, const std::string& source) {
   spacing_ = c.sublist("particles").get<double>("spacing");
   const double l0 = spacing_;
-  const auto faces = tankWallFaces(c);
+  const auto faces = wallFaces(c);
+  // The x range of gauges and of the front's columns: the tank's interior, or without a tank the
+  // extent of the wall particles.
   const auto& tank = c.sublist("geometry").sublist("tank");
-  xMin_ = tank.get<double>("x min");
-  xMax_ = tank.get<double>("x max");
+  const bool withTank = tank.get<bool>("enabled");
+  if (withTank) {
+    xMin_ = tank.get<double>("x min");
+    xMax_ = tank.get<double>("x max");
+  } else {
+    xMin_ = std::numeric_limits<double>::infinity();
+    xMax_ = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < initial.size(); ++i) {
+      if (initial.kind(i) != kindCode(ParticleKind::Wall)) continue;
+      xMin_ = std::min(xMin_, initial.position(i, 0));
+      xMax_ = std::max(xMax_, initial.position(i, 0));
+    }
+  }
+  const std::string rangeName = withTank ? "the tank interior" : "the walls' x range";
   const std::string root = caseRootName;
 
   const auto& pressure = c.sublist("pressure sensors");
@@ -118,22 +134,34 @@ Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, 
     const std::string path = root + "/force sensors/" + force.name(it);
     ForceSensor s{force.name(it), item.get<double>("x0"), item.get<double>("y0"), item.get<double>("x1"),
                   item.get<double>("y1"), "", {}};
-    const WallFace& first = faceUnder(faces, s.x0, s.y0, l0, source, path + " (first end)");
-    const WallFace& second = faceUnder(faces, s.x1, s.y1, l0, source, path + " (second end)");
-    if (&first != &second) {
-      throw CaseError(source + ": " + path + ": the ends lie on different wall faces (" + first.name + " and " +
-                      second.name + "); a force sensor covers a segment of one face");
+    const WallFace& nearFirst = faceUnder(faces, s.x0, s.y0, l0, source, path + " (first end)");
+    const WallFace& nearSecond = faceUnder(faces, s.x1, s.y1, l0, source, path + " (second end)");
+    // An end at a corner is on two faces: take the face both ends lie on.
+    const WallFace* common = nullptr;
+    for (const auto& f : faces) {
+      const double tolerance = 0.5 * l0 * (1.0 + 1.0e-9);
+      if (locate(f, s.x0, s.y0).distance <= tolerance && locate(f, s.x1, s.y1).distance <= tolerance) {
+        common = &f;
+        break;
+      }
     }
+    if (common == nullptr) {
+      throw CaseError(source + ": " + path + ": the ends lie on different wall faces (" + nearFirst.name + " and " +
+                      nearSecond.name + "); a force sensor covers a segment of one face");
+    }
+    const WallFace& first = *common;
     s.face = first.name;
     const double a = locate(first, s.x0, s.y0).along, b = locate(first, s.x1, s.y1).along;
     const double from = std::min(a, b), to = std::max(a, b);
-    // The surface layer: wall particles l0/2 behind the face, whose l0-long share of the face
-    // is centred within the segment.
+    // The surface layer: wall particles within l0 behind the face (l0/2 behind on a horizontal or
+    // vertical face: one per l0) whose projection lies on the segment. On a slope they form a
+    // staircase whose count per length depends on how the lattice meets the line (at 45 degrees two
+    // diagonal rows, one particle per 0.71 l0), so the force is their mean pressure times the length.
     for (int i = 0; i < initial.size(); ++i) {
       if (initial.kind(i) != kindCode(ParticleKind::Wall)) continue;
       const FacePosition p = locate(first, initial.position(i, 0), initial.position(i, 1));
       const double length = std::hypot(first.bx - first.ax, first.by - first.ay);
-      if (std::abs(p.behind - 0.5 * l0) > 1.0e-6 * l0) continue;
+      if (p.behind < -1.0e-9 * l0 || p.behind >= l0 * (1.0 - 1.0e-9)) continue;
       if (p.along < 0.0 || p.along > length || p.along < from || p.along > to) continue;
       s.wallParticles.push_back(initial.globalId(i));
     }
@@ -141,6 +169,7 @@ Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, 
       throw CaseError(source + ": " + path + ": the segment covers no wall particle (it is shorter than l0)");
     }
     std::sort(s.wallParticles.begin(), s.wallParticles.end());
+    s.lengthPerParticle = std::hypot(s.x1 - s.x0, s.y1 - s.y0) / static_cast<double>(s.wallParticles.size());
     force_.push_back(s);
     columns_.push_back(s.name);
   }
@@ -151,7 +180,7 @@ Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, 
     WaveGauge g{gauges.name(it), gauges.sublist(gauges.name(it)).get<double>("x")};
     if (!(g.x > xMin_ && g.x < xMax_)) {
       std::ostringstream msg;
-      msg << source << ": " << path << "/x: " << g.x << " m is outside the tank interior (" << xMin_ << ", " << xMax_
+      msg << source << ": " << path << "/x: " << g.x << " m is outside " << rangeName << " (" << xMin_ << ", " << xMax_
           << ")";
       throw CaseError(msg.str());
     }
@@ -198,7 +227,7 @@ std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& 
     double force = 0.0;
     for (long long id : s.wallParticles) {
       const int i = ownedIndex(ids, n, id);
-      if (i >= 0) force += pressure(i) * l0;
+      if (i >= 0) force += pressure(i) * s.lengthPerParticle;
     }
     sums.push_back(force);
   }

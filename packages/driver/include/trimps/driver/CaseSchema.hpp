@@ -25,7 +25,8 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
 //! Checks caseList against the schema and returns the complete list with every default filled in.
 //! Throws CaseError (message: "<source>: <key path>: <problem> (<valid choices>)") on an unknown
 //! key, a wrong type, a value out of range, a missing required key or section, or inconsistent
-//! geometry (fluid outside the tank, overlapping blocks, sizes off the particle lattice).
+//! geometry (fluid outside the tank, overlapping fluid regions or obstacles, degenerate polylines and
+//! polygons, sizes off the particle lattice).
 //! Integers are accepted where reals are expected. Belos and MueLu keys are checked by name.
 Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source);
 

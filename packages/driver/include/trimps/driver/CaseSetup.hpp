@@ -12,12 +12,16 @@ namespace trimps {
 //! Lattice constants and options of every operator, from the validated case.
 MpsParameters operatorParameters(const Teuchos::ParameterList& validatedCase);
 
-//! The tank and fluid blocks on the l0 lattice. Fluid particles sit at the centres of the l0
-//! cells of each block, (i + 1/2) l0 from the tank's inner faces; wall and dummy layers continue
-//! that lattice outwards: layer k (0 = next to the fluid) is centred (k + 1/2) l0 behind the inner
-//! face, the first `wall layers` are wall particles, the rest dummy. Corners are filled completely,
-//! so no particle near a corner sees empty space within r_e. Side walls rise to y min + height.
-//! Global ids follow generation order: fluid blocks (in case order), then the tank.
+//! The case's walls (tank, wall polylines, obstacles) and fluid (blocks, polygons) on the l0
+//! lattice of cell centres (Geometry.hpp). Fluid particles sit at the centres of the l0 cells,
+//! (i + 1/2) l0 from the lattice origin (the tank's inner faces when the tank is enabled); wall and
+//! dummy layers continue that lattice behind every wall: layer k (0 = next to the fluid) holds the
+//! points k l0 to (k + 1) l0 behind the wall's line (for the tank: centred (k + 1/2) l0 behind the
+//! inner face), the first `wall layers` are wall particles, the rest dummy. Corners are filled
+//! with miter joins (the max norm at the tank's right angles), so no particle near a corner sees
+//! empty space within r_e. The tank's side walls rise to y min + height.
+//! Global ids follow generation order: fluid blocks, fluid polygons (in case order), then the
+//! tank, the walls and the obstacles.
 ParticleSet buildInitialParticles(const Teuchos::ParameterList& validatedCase);
 
 }  // namespace trimps

@@ -14,9 +14,9 @@
 
 namespace trimps {
 
-//! The tank's inner faces as segments, for placing sensors on walls.
+//! A wall's inner face as a segment, for placing sensors on walls.
 struct WallFace {
-  std::string name;        //!< "left", "right", "bottom"
+  std::string name;        //!< "left", "right", "bottom" (the tank), "<wall> segment k", "<obstacle> edge k"
   double ax, ay, bx, by;   //!< the face from a to b
   double nx, ny;           //!< unit normal pointing out of the fluid into the wall
 };
@@ -50,6 +50,7 @@ class Sensors {
     double x0, y0, x1, y1;
     std::string face;
     std::vector<long long> wallParticles;  //!< sorted global ids of the surface-layer particles summed
+    double lengthPerParticle = 0.0;        //!< the segment's length over their number [m]
   };
   struct WaveGauge {
     std::string name;
@@ -67,10 +68,11 @@ class Sensors {
   bool surgeFront_ = false;
   std::vector<std::string> columns_;
   double spacing_ = 0.0;
-  double xMin_ = 0.0, xMax_ = 0.0;  // the tank interior in x, for the gauges and the front's bins
+  double xMin_ = 0.0, xMax_ = 0.0;  // the tank interior (or the walls' extent) in x: gauges, front bins
 };
 
-//! The inner faces of the validated case's tank.
-std::vector<WallFace> tankWallFaces(const Teuchos::ParameterList& validatedCase);
+//! Every wall face of the validated case's geometry: the tank's, the wall polylines' segments and
+//! the obstacles' edges, each with its normal into the wall.
+std::vector<WallFace> wallFaces(const Teuchos::ParameterList& validatedCase);
 
 }  // namespace trimps

@@ -1,0 +1,90 @@
+//! \file Geometry.hpp
+//! General 2D geometry of a case: the tank, wall polylines, obstacles and fluid regions, and their
+//! particles on the l0 lattice of cell centres.
+//!
+//! The lattice: x = x_origin + (i + 1/2) l0, y = y_origin + (j + 1/2) l0, with the origin at
+//! (tank x min, tank y min) when the tank is enabled, else geometry/lattice origin.
+//!
+//! Walls and obstacles are "shapes": polylines (open or closed) with a behind side. For a segment
+//! from a to b, t is the projection of a lattice point on it and s its offset behind the segment's
+//! line. A point with 0 <= t <= L and 0 <= s < layers l0 gets layer floor(s / l0); at a vertex
+//! where the point lies beyond both adjacent segments (t1 > L1, t2 < 0) and behind the corner
+//! (s1 + s2 > 0: the wall side's convex corner), floor(max(s1, s2) / l0) (a miter join: the max
+//! norm at a right angle, filled out to the band at acute corners). Only points
+//! behind the shape (by the side of its closest feature) count. A point takes the smallest layer
+//! over all shapes (the first shape on a tie); layer < wall layers: Wall, else Dummy.
+//! Fluid: lattice points inside a fluid box or polygon (and below its still-water level) that are
+//! neither wall nor dummy nor behind any shape.
+//! Order (= global ids): fluid boxes, fluid polygons (each in case order, row by row), then the
+//! shapes' particles: tank, walls, obstacles (case order), each row by row.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "trimps/particles/Types.hpp"
+
+namespace trimps {
+
+struct Vec2 {
+  double x = 0.0, y = 0.0;
+};
+
+//! A tank, a wall polyline or an obstacle.
+struct GeometryShape {
+  enum class Kind { Tank, Wall, Obstacle };
+  Kind kind = Kind::Wall;
+  std::string name;  //!< the entry's name ("tank" for the tank)
+  std::string path;  //!< its key path, for messages
+  std::vector<Vec2> points;
+  bool closed = false;
+  bool behindLeft = false;  //!< the wall side is on the left of the direction of travel
+  int wallLayers = 2, dummyLayers = 2;
+};
+
+//! A fluid box or polygon.
+struct FluidRegion {
+  std::string name, path;
+  bool box = false;
+  std::vector<Vec2> polygon;  //!< a box as its four corners
+  double level = 0.0;         //!< still-water level: only points below it (+inf: none)
+};
+
+struct CaseGeometry {
+  double spacing = 0.0;
+  Vec2 origin;
+  std::vector<GeometryShape> shapes;  //!< tank, walls, obstacles
+  std::vector<FluidRegion> fluids;    //!< boxes, then polygons
+};
+
+//! A face of a wall: a segment with the unit normal pointing behind it (into the wall).
+struct GeometryFace {
+  std::string name;
+  Vec2 a, b, normal;
+};
+
+struct SeedParticle {
+  double x, y;
+  ParticleKind kind;
+};
+
+//! Reads the geometry of a validated case (no checks).
+CaseGeometry readCaseGeometry(const Teuchos::ParameterList& validatedCase);
+
+//! Throws CaseError "<source>: <key path>: <problem>" on degenerate or overlapping geometry: too
+//! few points, an odd number of coordinates, a zero-length segment, a self-intersecting or folded
+//! polyline, a polygon of zero area, overlapping obstacles, a fluid region overlapping another or
+//! an obstacle, or a fluid region that holds no fluid particle (behind a wall).
+//! Also checks the raw point lists of the validated case (their key paths name the error).
+void checkCaseGeometry(const Teuchos::ParameterList& validatedCase, const std::string& source);
+
+//! Every particle of the geometry, in global-id order (see the file comment).
+std::vector<SeedParticle> generateParticles(const CaseGeometry& geometry);
+
+//! Every wall face: the tank's "left", "right" and "bottom", then each wall's segments
+//! ("<name> segment <k>") and each obstacle's edges ("<name> edge <k>"), normals into the wall.
+std::vector<GeometryFace> geometryFaces(const CaseGeometry& geometry);
+
+}  // namespace trimps
