@@ -49,5 +49,5 @@ trimps_add_layer(io
   DEPENDS particles)
 trimps_add_layer(driver
   SOURCES driver/src/CaseSchema.cpp driver/src/CaseSetup.cpp driver/src/Geometry.cpp driver/src/Probes.cpp
-          driver/src/Sensors.cpp driver/src/TimeStepper.cpp driver/src/Simulation.cpp
+          driver/src/Sensors.cpp driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/Wavemaker.cpp
   DEPENDS solver io)

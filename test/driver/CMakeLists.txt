@@ -5,6 +5,11 @@ trimps_add_gtest(test_hydrostatic_validation
   LABELS validation
   TIMEOUT 900)
 
+trimps_add_gtest(test_wavemaker
+  SOURCES WavemakerTest.cpp
+  LIBS trimps_driver
+  LABELS unit)
+
 trimps_add_gtest(test_sensors
   SOURCES SensorsTest.cpp
   LIBS trimps_driver
