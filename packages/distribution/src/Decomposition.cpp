@@ -45,6 +45,15 @@ double Box::distance(const double* point) const {
   return std::sqrt(sum);
 }
 
+double Box::distance(const Box& other) const {
+  double sum = 0.0;
+  for (int d = 0; d < spaceDim; ++d) {
+    const double gap = std::max({0.0, other.lower[d] - upper[d], lower[d] - other.upper[d]});
+    if (std::isfinite(gap)) sum += gap * gap;
+  }
+  return std::sqrt(sum);
+}
+
 double ParticleWeights::of(int kind) const {
   if (kind == kindCode(ParticleKind::Fluid)) return fluid;
   if (kind == kindCode(ParticleKind::Wall)) return wall;
@@ -117,8 +126,9 @@ Decomposition Decomposition::partition(const ParticleSet& particles, const Parti
   return result;
 }
 
-int Decomposition::ownerOf(double x, double y) const {
+int Decomposition::ownerOf(double x, double y, int likely) const {
   const double point[2] = {x, y};
+  if (likely >= 0 && likely < numRanks() && boxes_[likely].contains(point)) return likely;
   for (int r = 0; r < numRanks(); ++r)
     if (boxes_[r].contains(point)) return r;
   // Not reached while the boxes tile the plane; a non-finite point has no box, and the caller

@@ -148,7 +148,7 @@ void DistributedParticles::migrate(RedistributionReport& report) {
   std::vector<std::pair<int, Record>> leaving;
   kept.reserve(numOwned);
   for (int i = 0; i < numOwned; ++i) {
-    const int owner = decomposition_.ownerOf(particles_.position(i, 0), particles_.position(i, 1));
+    const int owner = decomposition_.ownerOf(particles_.position(i, 0), particles_.position(i, 1), rank);
     if (owner == rank) kept.push_back(recordOf(particles_, i, rank));
     else leaving.emplace_back(owner, recordOf(particles_, i, rank));
   }
@@ -170,9 +170,12 @@ void DistributedParticles::buildGhosts(RedistributionReport& report) {
   std::vector<Record> ghosts;
   if (ranks > 1) {
     std::vector<std::pair<int, Record>> copies;
+    const Box& mine = decomposition_.boxes()[rank];
     for (int q = 0; q < ranks; ++q) {
-      if (q == rank) continue;
       const Box& box = decomposition_.boxes()[q];
+      // Owned particles lie in this rank's box: only ranks whose box comes within the halo width
+      // of it can need any of them (on many ranks, the few neighbouring boxes).
+      if (q == rank || !(box.distance(mine) < options_.haloWidth)) continue;
       for (int i = 0; i < numOwned; ++i) {
         const double point[2] = {particles_.position(i, 0), particles_.position(i, 1)};
         if (box.distance(point) < options_.haloWidth) copies.emplace_back(q, recordOf(particles_, i, rank));

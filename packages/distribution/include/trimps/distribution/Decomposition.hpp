@@ -18,6 +18,8 @@ struct Box {
   bool contains(const double* point) const;
   //! Euclidean distance from point to the box (0 inside).
   double distance(const double* point) const;
+  //! Euclidean distance between the closest points of the two boxes (0 when they touch).
+  double distance(const Box& other) const;
 };
 
 //! Computational weight of a particle of each kind, for the load balance: fluid and wall particles
@@ -40,8 +42,8 @@ class Decomposition {
   //! rank count. Box r belongs to rank r.
   static Decomposition partition(const ParticleSet& particles, const ParticleWeights& weights, const Comm& comm);
 
-  //! The rank whose box holds the point.
-  int ownerOf(double x, double y) const;
+  //! The rank whose box holds the point; the box of likely (e.g. the current owner) is tried first.
+  int ownerOf(double x, double y, int likely = 0) const;
   const std::vector<Box>& boxes() const { return boxes_; }
   int numRanks() const { return static_cast<int>(boxes_.size()); }
 
