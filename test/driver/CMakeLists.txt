@@ -10,6 +10,12 @@ trimps_add_gtest(test_wavemaker
   LIBS trimps_driver
   LABELS unit)
 
+trimps_add_gtest(test_wavemaker_flume
+  SOURCES WavemakerFlumeTest.cpp
+  LIBS trimps_driver
+  LABELS validation
+  TIMEOUT 600)
+
 trimps_add_gtest(test_sensors
   SOURCES SensorsTest.cpp
   LIBS trimps_driver

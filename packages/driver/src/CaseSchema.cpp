@@ -236,6 +236,21 @@ SectionSpec buildSchema() {
                      "left end; an empty stretch of 2 l0 or more ends it, so splash ahead of the front is ignored.");
   surgeFront.keys = {boolean("enabled", "false", "track the surge front")};
 
+  SectionSpec wavemaker = section(
+      "wavemaker",
+      "A piston wavemaker: the tank's left wall above its floor moves as a paddle, forward of its rest position "
+      "(x(t) = r(t) S/2 (1 - cos wt), r the ramp), with the stroke S that first-order theory gives for the target "
+      "height, or a displacement table. Needs the tank. Its required keys are needed only when it is enabled.");
+  wavemaker.keys = {
+      boolean("enabled", "false", "move the tank's left wall as a piston wavemaker"),
+      choice("motion", "regular", "regular: waves of the target height and period; table: the motion file",
+             {"regular", "table"}),
+      positive("height", "", "target wave height H [m] (regular)"),
+      positive("period", "", "wave period T [s] (regular)"),
+      positive("depth", "", "still-water depth at the paddle h [m], for the theory (regular)"),
+      real("ramp periods", "2.0", "periods over which the motion ramps up smoothly", 0.0),
+      text("motion file", "none", "CSV of time [s], displacement [m] >= 0 towards the fluid (table)")};
+
   SectionSpec output = section("output", "What is written, and how often.");
   output.keys = {text("directory", "output", "run directory (the command line's --output overrides it)"),
                  real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only",
@@ -279,7 +294,7 @@ SectionSpec buildSchema() {
 
   root.sections = {physics,   particles,        kernel,        surface,     collision,   pressure,
                    time,      geometry,         probes,        pressureSensors, forceSensors, waveGauges,
-                   surgeFront, output,          solver,        distribution};
+                   surgeFront, wavemaker,       output,        solver,        distribution};
   return root;
 }
 
@@ -439,11 +454,15 @@ void setDefault(const KeySpec& key, Teuchos::ParameterList& out) {
   }
 }
 
-// A section whose 'enabled' key is false needs none of its required keys (they are set to zero).
+// A section whose 'enabled' key is false, given or by default, needs none of its required keys
+// (they are set to zero).
 bool disabled(const Teuchos::ParameterList& in, const std::vector<KeySpec>& keys) {
-  bool hasEnabled = false;
-  for (const auto& k : keys) hasEnabled = hasEnabled || (k.name == "enabled" && k.type == ValueType::Boolean);
-  return hasEnabled && in.isType<bool>("enabled") && !in.get<bool>("enabled");
+  for (const auto& k : keys) {
+    if (k.name != "enabled" || k.type != ValueType::Boolean) continue;
+    if (in.isType<bool>("enabled")) return !in.get<bool>("enabled");
+    return !in.isParameter("enabled") && k.defaultValue == "false";
+  }
+  return false;
 }
 
 void validateKeys(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const std::vector<KeySpec>& keys,

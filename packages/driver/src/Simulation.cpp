@@ -80,9 +80,53 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
   stepOptions.kinematicViscosity = case_.sublist("physics").get<double>("kinematic viscosity");
   stepOptions.warmStart = solverList.get<bool>("warm start");
   stepper_ = std::make_unique<TimeStepper>(*distributed_, parameters_, method_, stepOptions, *solver_);
+  if (case_.sublist("wavemaker").get<bool>("enabled")) {
+    // The paddle is chosen on the generated particles, which every rank still holds identically.
+    stepper_->setPrescribedBody(setUpWavemaker(copyToHost(buildInitialParticles(case_))));
+  }
 }
 
 Simulation::~Simulation() = default;
+
+PrescribedBody Simulation::setUpWavemaker(const HostParticles& initial) {
+  const auto& w = case_.sublist("wavemaker");
+  const std::string path = options_.caseSource + ": " + caseRootName + "/wavemaker";
+  const auto& tank = case_.sublist("geometry").sublist("tank");
+  if (!tank.get<bool>("enabled")) throw CaseError(path + ": the wavemaker moves the tank's left wall; enable the tank");
+  PrescribedBody body;
+  const double x0 = tank.get<double>("x min"), y0 = tank.get<double>("y min");
+  for (int i = 0; i < initial.size(); ++i) {
+    if (!isFluid(initial.kind(i)) && initial.position(i, 0) < x0 && initial.position(i, 1) > y0)
+      body.ids.push_back(initial.globalId(i));
+  }
+  std::sort(body.ids.begin(), body.ids.end());
+  paddleParticles_ = static_cast<long long>(body.ids.size());
+  if (w.get<std::string>("motion") == "regular") {
+    for (const char* key : {"height", "period", "depth"}) {
+      if (!(w.get<double>(key) > 0.0)) throw CaseError(path + "/" + key + ": required for regular waves");
+    }
+    try {
+      wavemakerDesign_ = designRegularWave(w.get<double>("height"), w.get<double>("period"), w.get<double>("depth"),
+                                           -case_.sublist("physics").get<double>("gravity"));
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(path + ": " + e.what() + " (the design needs gravity pointing down)");
+    }
+    wavemakerDescription_ = wavemakerDesign_.describe();
+    const PistonMotion motion(wavemakerDesign_.stroke, wavemakerDesign_.period, w.get<double>("ramp periods"), true);
+    body.motion = [motion](double t) { return motion.at(t); };
+  } else {
+    const std::string file = w.get<std::string>("motion file");
+    if (file.empty() || file == "none") throw CaseError(path + "/motion file: required for motion: table");
+    try {
+      const auto table = TabulatedMotion::fromCsv(file);
+      body.motion = [table](double t) { return table.at(t); };
+    } catch (const std::runtime_error& e) {
+      throw CaseError(path + "/motion file: " + e.what());
+    }
+    wavemakerDescription_ = "wavemaker: paddle motion from " + file;
+  }
+  return body;
+}
 
 double Simulation::fluidSpeed() const {
   const ParticleSet& p = distributed_->particles();
@@ -198,6 +242,10 @@ RunStatus Simulation::run() {
   });
   snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
   stepper_->updateNumberDensity();
+  if (writer && !options_.quiet && !wavemakerDescription_.empty()) {
+    std::ostream& out = options_.progress ? *options_.progress : std::cout;
+    out << wavemakerDescription_ << std::endl;
+  }
   writeSnapshot();
 
   double nextSnapshot = snapshotInterval > 0.0 ? snapshotInterval : end;
@@ -408,6 +456,17 @@ void Simulation::writeSummary() const {
     sensors.push(JsonValue::object().set("name", g.name).set("type", "wave gauge").set("x", g.x));
   }
   if (sensors_.tracksSurgeFront()) sensors.push(JsonValue::object().set("name", "surge front").set("type", "surge front"));
+  JsonValue wavemaker = JsonValue::object();
+  if (case_.sublist("wavemaker").get<bool>("enabled")) {
+    const auto& d = wavemakerDesign_;
+    wavemaker.set("motion", case_.sublist("wavemaker").get<std::string>("motion")).set("paddle particles", paddleParticles_);
+    if (d.period > 0.0) {
+      wavemaker.set("height", d.height).set("period", d.period).set("depth", d.depth).set("wavelength", d.wavelength)
+          .set("kh", d.kh).set("height over stroke", d.heightOverStroke).set("stroke", d.stroke)
+          .set("steepness", d.steepness).set("steepness limit", d.steepnessLimit).set("ursell number", d.ursell)
+          .set("breaks", d.breaks());
+    }
+  }
   JsonValue summary = JsonValue::object();
   summary.set("case", options_.caseSource)
       .set("method", method_.name)
@@ -425,7 +484,8 @@ void Simulation::writeSummary() const {
       .set("phase seconds", phaseSeconds)
       .set("options", options)
       .set("probes", probes)
-      .set("sensors", sensors);
+      .set("sensors", sensors)
+      .set("wavemaker", wavemaker);
   writeJsonFile(outputDirectory_ + "/summary.json", summary);
 }
 

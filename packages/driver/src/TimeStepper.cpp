@@ -1,6 +1,7 @@
 //! \file TimeStepper.cpp
 #include "trimps/driver/TimeStepper.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -98,6 +99,7 @@ StepReport TimeStepper::advance(double dt) {
       }
       predictVelocityAndPosition(dt, viscousAcceleration_, options_.gravityX, options_.gravityY, p.kind, p.velocity,
                                  p.position);
+      if (hasBody_) movePrescribedBody(dt);
     }
     // 2. collisions at r*: the bins are from r^k, but the pair distances are read from the current
     // positions, and a Courant-limited step moves a particle far less than cellSize - alpha l0.
@@ -167,7 +169,20 @@ StepReport TimeStepper::advance(double dt) {
       throw std::runtime_error(msg.str());
     }
   }
+  time_ += dt;
   return report;
+}
+
+void TimeStepper::movePrescribedBody(double dt) {
+  const PaddleState now = body_.motion(time_), next = body_.motion(time_ + dt);
+  const double shift = next.displacement - now.displacement;
+  ParticleSet& p = particles_;
+  for (int i = 0; i < p.numOwned; ++i) {
+    if (!std::binary_search(body_.ids.begin(), body_.ids.end(), p.globalId(i))) continue;
+    p.position(i, 0) += shift;
+    p.velocity(i, 0) = next.velocity;
+    p.velocity(i, 1) = 0.0;
+  }
 }
 
 }  // namespace trimps

@@ -80,8 +80,8 @@ std::string RegularWaveDesign::describe() const {
   return out.str();
 }
 
-PistonMotion::PistonMotion(double stroke, double period, double rampPeriods)
-    : amplitude_(0.5 * stroke), omega_(2.0 * pi / period), rampTime_(rampPeriods * period) {
+PistonMotion::PistonMotion(double stroke, double period, double rampPeriods, bool forwardOnly)
+    : amplitude_(0.5 * stroke), omega_(2.0 * pi / period), rampTime_(rampPeriods * period), forwardOnly_(forwardOnly) {
   requirePositive(stroke, "the stroke");
   requirePositive(period, "the period");
   if (!(rampPeriods >= 0.0) || !std::isfinite(rampPeriods))
@@ -96,6 +96,7 @@ PaddleState PistonMotion::at(double time) const {
     rampRate = 0.5 * pi / rampTime_ * std::sin(pi * time / rampTime_);
   }
   const double s = std::sin(omega_ * time), c = std::cos(omega_ * time);
+  if (forwardOnly_) return {ramp * amplitude_ * (1.0 - c), amplitude_ * (rampRate * (1.0 - c) + ramp * omega_ * s)};
   return {ramp * amplitude_ * s, amplitude_ * (rampRate * s + ramp * omega_ * c)};
 }
 

@@ -14,6 +14,7 @@
 #include "trimps/driver/Probes.hpp"
 #include "trimps/driver/Sensors.hpp"
 #include "trimps/driver/TimeStepper.hpp"
+#include "trimps/driver/Wavemaker.hpp"
 
 namespace trimps {
 
@@ -88,6 +89,9 @@ class Simulation {
  private:
   double nextTimeStep() const;
   double fluidSpeed() const;  //!< collective: the fastest fluid particle
+  //! The wavemaker section: the paddle's particles (the tank's left wall above the floor) and its
+  //! motion; throws CaseError on an unusable design or motion file.
+  PrescribedBody setUpWavemaker(const HostParticles& initial);
   void writeSummary() const;
   void printProgress(const StepReport& report, double wallElapsed, bool force);
 
@@ -100,6 +104,9 @@ class Simulation {
   KindCounts counts_;
   std::vector<Probe> probes_;
   Sensors sensors_;
+  std::string wavemakerDescription_;  //!< the design and its checks, printed at the start of run()
+  RegularWaveDesign wavemakerDesign_;
+  long long paddleParticles_ = 0;
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<TimeStepper> stepper_;
   std::string outputDirectory_;

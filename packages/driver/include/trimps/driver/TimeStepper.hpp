@@ -2,7 +2,11 @@
 //! One semi-implicit MPS time step (METHOD.md "One time step"), with the time spent per phase.
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "trimps/distribution/DistributedParticles.hpp"
+#include "trimps/driver/Wavemaker.hpp"
 #include "trimps/neighbors/CellList.hpp"
 #include "trimps/operator/MpsParameters.hpp"
 #include "trimps/operator/PoissonMatrix.hpp"
@@ -41,6 +45,12 @@ struct StepOptions {
   bool warmStart = true;
 };
 
+//! Particles (by sorted global id) that move with a prescribed horizontal motion: a paddle.
+struct PrescribedBody {
+  std::vector<long long> ids;
+  std::function<PaddleState(double)> motion;  //!< displacement from the rest position and velocity at t
+};
+
 class TimeStepper {
  public:
   //! Keeps references to particles and solver, which must outlive the stepper.
@@ -64,12 +74,19 @@ class TimeStepper {
   //! Number density of the owned particles at the current positions (for the initial snapshot).
   void updateNumberDensity();
 
+  //! From now on, the body's particles move with its motion: in each step's prediction they are
+  //! placed at rest + x(t + dt) with velocity (v(t + dt), 0), so the PPE, its HS source and the
+  //! collisions see the moving wall. Time starts at 0 with the first step.
+  void setPrescribedBody(PrescribedBody body) { body_ = std::move(body); hasBody_ = true; }
+
   const PhaseTimes& phaseTimes() const { return times_; }
   PhaseTimes& phaseTimes() { return times_; }
 
  private:
   //! Reallocates the per-particle scratch views when the local particle count changed.
   void resizeScratch(int n);
+  //! Moves the owned particles of the prescribed body from time_ to time_ + dt (host loop).
+  void movePrescribedBody(double dt);
 
   DistributedParticles& distributed_;
   ParticleSet& particles_;
@@ -83,6 +100,9 @@ class TimeStepper {
   ScalarView source_, work_, pressureMinimum_;
   VectorView startPosition_;
   PhaseTimes times_;
+  double time_ = 0.0;
+  PrescribedBody body_;
+  bool hasBody_ = false;
 };
 
 }  // namespace trimps

@@ -52,11 +52,14 @@ struct PaddleState {
 //! are continuous.
 class PistonMotion {
  public:
-  PistonMotion(double stroke, double period, double rampPeriods);
+  //! forwardOnly: oscillate about S/2 ahead of the rest position, x(t) = r(t) (S/2) (1 - cos omega t),
+  //! so the paddle never moves behind the wall it starts from (the same wave; a flume S/2 shorter).
+  PistonMotion(double stroke, double period, double rampPeriods, bool forwardOnly = false);
   PaddleState at(double time) const;
 
  private:
   double amplitude_, omega_, rampTime_;
+  bool forwardOnly_;
 };
 
 //! A paddle motion given as a time series (t_k, x_k), linearly interpolated: the velocity is the
