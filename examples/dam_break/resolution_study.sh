@@ -15,11 +15,7 @@ shift $(( $# > 2 ? 2 : $# ))
 [[ "${1:-}" == "--" ]] && shift
 trimps=$build/src/trimps
 [[ -x $trimps ]] || { echo "resolution_study.sh: no trimps at $trimps (build first: cmake --build $build)" >&2; exit 2; }
-launcher=()
-if [[ -n "${TRIMPS_RANKS:-}" ]]; then
-  launcher=(mpirun --oversubscribe -np "$TRIMPS_RANKS")
-  [[ $(id -u) -eq 0 ]] && launcher+=(--allow-run-as-root)
-fi
+source "$here/../mpi_launcher.sh"
 a=0.05715
 # Every length of martin_moyce.yaml is a multiple of a/40, so only the spacing has to change. The
 # step cap (5e-4 s at a/20) scales with l0, so that dt/l0 stays the same on the refinement path

@@ -14,11 +14,7 @@ shift $(( $# > 2 ? 2 : $# ))
 [[ "${1:-}" == "--" ]] && shift
 trimps=$build/src/trimps
 [[ -x $trimps ]] || { echo "run_all.sh: no trimps at $trimps (build first: cmake --build $build)" >&2; exit 2; }
-launcher=()
-if [[ -n "${TRIMPS_RANKS:-}" ]]; then
-  launcher=(mpirun --oversubscribe -np "$TRIMPS_RANKS")
-  [[ $(id -u) -eq 0 ]] && launcher+=(--allow-run-as-root)
-fi
+source "$here/../mpi_launcher.sh"
 for method in MPS CMPS CMPS-HS; do
   echo "=== $method"
   start=$SECONDS

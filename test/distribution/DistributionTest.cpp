@@ -57,6 +57,17 @@ ParticleSet lattice() {
   return p;
 }
 
+// Moves every owned particle by its round-k displacement (owners move their particles, as the stepper does).
+void displaceOwned(DistributedParticles& d, int round) {
+  ParticleSet& p = d.particles();
+  for (int i = 0; i < p.numOwned; ++i) {
+    double dx, dy;
+    displacement(p.globalId(i), round, dx, dy);
+    p.position(i, 0) += dx;
+    p.position(i, 1) += dy;
+  }
+}
+
 DistributionOptions options(double threshold = 1.1) {
   DistributionOptions o;
   o.haloWidth = haloWidth;
@@ -138,13 +149,7 @@ TEST(DistributedParticles, ConservesIdsAndFieldsThroughRepeatedMigrationAndRebal
     DistributedParticles d(all, world(), options(threshold));
     long long migrated = 0, rebalances = 0;
     for (int round = 0; round < 12; ++round) {
-      ParticleSet& p = d.particles();
-      for (int i = 0; i < p.numOwned; ++i) {
-        double dx, dy;
-        displacement(p.globalId(i), round, dx, dy);
-        p.position(i, 0) += dx;
-        p.position(i, 1) += dy;
-      }
+      displaceOwned(d, round);
       const RedistributionReport report = d.redistribute();
       migrated += report.migrated;
       rebalances += report.rebalanced ? 1 : 0;
@@ -181,13 +186,7 @@ TEST(DistributedParticles, GhostsAreExactlyTheOtherRanksParticlesWithinTheHalo) 
   const ParticleSet all = lattice();
   DistributedParticles d(all, world(), options(1.0));
   for (int round = 0; round < 3; ++round) {
-    ParticleSet& p = d.particles();
-    for (int i = 0; i < p.numOwned; ++i) {
-      double dx, dy;
-      displacement(p.globalId(i), round, dx, dy);
-      p.position(i, 0) += dx;
-      p.position(i, 1) += dy;
-    }
+    displaceOwned(d, round);
     d.redistribute();
     const Everyone everyone = gather(d);
     const int rank = world()->getRank();
