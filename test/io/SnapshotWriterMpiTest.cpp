@@ -66,18 +66,6 @@ class SnapshotWriterMpiTest : public ::testing::Test {
   fs::path directory_;
 };
 
-trimps::HostParticles allocate(int n) {
-  trimps::HostParticles p;
-  p.position = trimps::VectorView::HostMirror("position", n);
-  p.velocity = trimps::VectorView::HostMirror("velocity", n);
-  p.pressure = trimps::ScalarView::HostMirror("pressure", n);
-  p.numberDensity = trimps::ScalarView::HostMirror("numberDensity", n);
-  p.kind = trimps::IntView::HostMirror("kind", n);
-  p.freeSurface = trimps::IntView::HostMirror("freeSurface", n);
-  p.globalId = trimps::GlobalIdView::HostMirror("globalId", n);
-  return p;
-}
-
 //! The fields of particle id in snapshot variant: a function of the id only, so that every rank
 //! computes the same values for its own rows. Doubles that a lossy path (a float conversion, a text
 //! round trip) would alter, with a negative zero, subnormals, an infinity and a NaN among them.
@@ -102,7 +90,7 @@ Fields fieldsOf(long long id, int variant) {
 
 //! The particles with the given ids, in the given order.
 trimps::HostParticles particlesWithIds(const std::vector<long long>& ids, int variant) {
-  trimps::HostParticles p = allocate(static_cast<int>(ids.size()));
+  trimps::HostParticles p = trimps::HostParticles(static_cast<int>(ids.size()));
   for (int i = 0; i < p.size(); ++i) {
     const Fields f = fieldsOf(ids[i], variant);
     p.globalId(i) = ids[i];
@@ -302,7 +290,7 @@ TEST_F(SnapshotWriterMpiTest, AnEmptyLastBlockWritesTheSameSnapshotAsOneRank) {
 
 TEST_F(SnapshotWriterMpiTest, WritesASnapshotWithNoParticlesOnAnyRank) {
   trimps::SnapshotWriter writer(directory_.string(), comm_);
-  writer.write(allocate(0), 0.5);
+  writer.write(trimps::HostParticles(0), 0.5);
   EXPECT_EQ(writer.snapshotCount(), 1);
   comm_->barrier();
   if (rank_ == 0) {

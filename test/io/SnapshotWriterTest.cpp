@@ -54,14 +54,7 @@ class SnapshotWriterTest : public ::testing::Test {
 //! values that a lossy write would alter: thirds, subnormals, a negative zero and a NaN.
 //! variant changes the values.
 trimps::HostParticles makeParticles(int n, int variant) {
-  trimps::HostParticles p;
-  p.position = trimps::VectorView::HostMirror("position", n);
-  p.velocity = trimps::VectorView::HostMirror("velocity", n);
-  p.pressure = trimps::ScalarView::HostMirror("pressure", n);
-  p.numberDensity = trimps::ScalarView::HostMirror("numberDensity", n);
-  p.kind = trimps::IntView::HostMirror("kind", n);
-  p.freeSurface = trimps::IntView::HostMirror("freeSurface", n);
-  p.globalId = trimps::GlobalIdView::HostMirror("globalId", n);
+  trimps::HostParticles p(n);
   for (int i = 0; i < n; ++i) {
     const long long idRank = i % 2 == 0 ? n - 1 - i / 2 : i / 2;
     const long long id = 10 * idRank + 10;

@@ -37,14 +37,7 @@ double sampleVelocityY(long long id) { return -0.25 * static_cast<double>(id); }
 
 trimps::HostParticles makeSample(int snapshot) {
   const int n = sampleParticleCount;
-  trimps::HostParticles p;
-  p.position = trimps::VectorView::HostMirror("position", n);
-  p.velocity = trimps::VectorView::HostMirror("velocity", n);
-  p.pressure = trimps::ScalarView::HostMirror("pressure", n);
-  p.numberDensity = trimps::ScalarView::HostMirror("numberDensity", n);
-  p.kind = trimps::IntView::HostMirror("kind", n);
-  p.freeSurface = trimps::IntView::HostMirror("freeSurface", n);
-  p.globalId = trimps::GlobalIdView::HostMirror("globalId", n);
+  trimps::HostParticles p(n);
   for (int i = 0; i < n; ++i) {
     const long long id = sampleGlobalId(i);
     p.globalId(i) = id;

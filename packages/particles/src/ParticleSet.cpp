@@ -13,6 +13,15 @@ ParticleSet::ParticleSet(int n)
       globalId("trimps::globalId", n),
       numOwned(n) {}
 
+HostParticles::HostParticles(int n)
+    : position("trimps::host::position", n),
+      velocity("trimps::host::velocity", n),
+      pressure("trimps::host::pressure", n),
+      numberDensity("trimps::host::numberDensity", n),
+      kind("trimps::host::kind", n),
+      freeSurface("trimps::host::freeSurface", n),
+      globalId("trimps::host::globalId", n) {}
+
 HostParticles copyToHost(const ParticleSet& p) {
   HostParticles h;
   h.position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);

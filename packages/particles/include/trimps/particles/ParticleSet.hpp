@@ -40,6 +40,10 @@ struct HostParticles {
   IntView::HostMirror freeSurface;
   GlobalIdView::HostMirror globalId;
 
+  HostParticles() = default;
+  //! Allocates every field for n particles on the host, zero-initialised (set-up, tests, output).
+  explicit HostParticles(int n);
+
   int size() const { return static_cast<int>(position.extent(0)); }
 };
 
