@@ -333,6 +333,15 @@ bad_case("tank_off_lattice", lambda: with_value("geometry/tank/x max", 0.21),
          contains=["trimps/geometry/tank/x max", "not a whole number of spacings"])
 
 
+# The fine window: an empty window and a missing key are refused before anything is written.
+bad_case("fine_window_empty",
+         lambda: with_value("time/fine window", {"enabled": True, "start": 0.02, "end": 0.01, "dt": 0.001}),
+         contains=["trimps/time/fine window", "end (0.01 s) must come after start (0.02 s)"])
+bad_case("fine_window_without_dt",
+         lambda: with_value("time/fine window", {"enabled": True, "start": 0.01, "end": 0.02}),
+         contains=["trimps/time/fine window/dt", "required"])
+
+
 def overlapping_blocks():
     case = base_case()
     section_of(case, "geometry/fluid")["drop"] = {"x min": 0.1, "x max": 0.16, "y min": 0.06, "y max": 0.14}
@@ -619,6 +628,56 @@ def method_override(ctx):
         check(summary.get("method") == method, f"summary method {summary.get('method')!r}, expected {method!r}")
 
 
+def fine_window_run(ctx):
+    # Steps of at most 5 ms, landing on the window [0.02, 0.03), at most 1 ms inside it, and tapering
+    # by about 5 % a step into and out of it; probe rows every 10 ms outside the window and every step
+    # inside; snapshots every 5 ms inside only.
+    case = with_value("time/end", 0.04)
+    section_of(case, "time")["fine window"] = {"enabled": True, "start": 0.02, "end": 0.03, "dt": 0.001,
+                                               "snapshot interval": 0.005}
+    section_of(case, "output")["probe interval"] = 0.01
+    result = ctx.trimps([ctx.write_case(case), "--output", "run", "--quiet"])
+    check(result.returncode == 0, f"exit code {result.returncode}, expected 0")
+    with open(ctx.path("run", "steps.csv")) as f:
+        rows = [line.split(",") for line in f.read().splitlines()[1:]]
+    times = [float(r[0]) for r in rows]
+    dts = [float(r[2]) for r in rows]
+    check(max(dts) <= DT + 1e-15, f"a step above the case's dt: {max(dts)}")
+    check(any(abs(t - 0.02) < 1e-12 for t in times), f"no step landed on the window's start 0.02 s: {times}")
+    inside = [dt for t, dt in zip(times, dts) if 0.02 + 1e-9 < t <= 0.03 + 1e-9]
+    check(len(inside) == 10 and all(abs(dt - 0.001) < 1e-12 for dt in inside),
+          f"steps ending in (0.02, 0.03]: {inside}, expected ten of 1 ms")
+    # successive steps change by about 5 % (not the landing steps on the window's start and the end)
+    landing = {k for k, t in enumerate(times) if abs(t - 0.02) < 1e-12 or k == len(times) - 1}
+    ratios = [dts[k] / dts[k - 1] for k in range(1, len(dts)) if k not in landing and k - 1 not in landing]
+    check(all(0.9 <= r <= 1.1 for r in ratios), f"the step jumps near the window: ratios {ratios}")
+    with open(ctx.path("run", "probes.csv")) as f:
+        probe_times = [float(line.split(",")[0]) for line in f.read().splitlines()[1:]]
+    window_steps = [t for t in times if 0.02 - 1e-12 <= t <= 0.03 + 1e-9]
+    outside = [t for t in probe_times if not (0.02 - 1e-12 <= t <= 0.03 + 1e-9)]
+    check(all(any(abs(p - t) < 1e-12 for p in probe_times) for t in window_steps),
+          f"probe rows {probe_times} miss steps of the window {window_steps}")
+    # outside, a row at the first step at or past each multiple of 10 ms: 0.01 (or just after) and the end
+    first_past = min(t for t in times if t >= 0.01 - 1e-12)
+    check(len(outside) == 2 and abs(outside[0] - first_past) < 1e-12 and abs(outside[1] - 0.04) < 1e-12,
+          f"probe rows outside the window at {outside}, expected {first_past} and 0.04 s")
+    snapshots = sorted(n for n in os.listdir(ctx.path("run", "snapshots")) if n.endswith(".h5"))
+    # t = 0, the window's 0.02, 0.025 and 0.03, and the last: the case's own interval is 0 (first and last)
+    check(len(snapshots) == 5, f"expected 5 snapshots (0, 0.02, 0.025, 0.03, 0.04 s), found {snapshots}")
+
+
+def wavemaker_stroke(ctx):
+    # A stroke in the case replaces first-order theory's; summary.json keeps both.
+    case = with_value("wavemaker", {"enabled": True, "height": 0.01, "period": 0.5, "depth": 0.1, "stroke": 0.004})
+    result = ctx.trimps([ctx.write_case(case), "--output", "run"])
+    check(result.returncode == 0, f"exit code {result.returncode}, expected 0")
+    w = load_summary(ctx, "run")["wavemaker"]
+    check(w["stroke"] == 0.004, f"summary stroke {w['stroke']}, expected the case's 0.004")
+    check(abs(w["first-order stroke"] - w["height"] / w["height over stroke"]) < 1e-12,
+          f"first-order stroke {w['first-order stroke']} is not H / (H/S)")
+    check("stroke set in the case: S = 0.004 m" in result.stdout, "the run does not say the stroke is the case's")
+
+
 def output_option(ctx):
     # --output overrides the case's output/directory, which is then not created.
     result = ctx.trimps(hydrostatic_args(ctx) + ["--output", "elsewhere/run", "--quiet"])
@@ -759,6 +818,8 @@ def preview_bad_input(ctx):
     bad_input(ctx, with_value("time/dt", 0.0), args=["--preview"], contains=["trimps/time/dt", "> 0"])
 
 
+register("fine_window_run", fine_window_run)
+register("wavemaker_stroke", wavemaker_stroke)
 register("preview", preview, labels=["mpi"])
 register("preview_bad_input", preview_bad_input)
 register("np2_valid_run", np2_valid_run, labels=["mpi"])

@@ -149,6 +149,19 @@ SectionSpec buildSchema() {
                       {"fixed", "courant"}),
                positive("dt", "", "time step [s] (the largest step with courant control)"),
                real("courant number", "0.2", "C of the courant step control", 0.0, true, 1.0)};
+  SectionSpec fineWindow = section(
+      "fine window",
+      "A window of simulated time (an impact, say) run with a smaller time step and written more often. The step "
+      "tapers into and out of it by about 5 % a step (dt <= window dt + 0.05 x the time to the window) and lands "
+      "on its start. Its required keys are needed only when it is enabled.");
+  fineWindow.keys = {
+      boolean("enabled", "false", "use the fine window"),
+      real("start", "", "start of the window [s]", 0.0),
+      positive("end", "", "end of the window [s]"),
+      positive("dt", "", "largest time step inside the window [s] (courant control still applies)"),
+      real("probe interval", "0.0", "probe and sensor rows inside the window [s]; 0: every step", 0.0),
+      real("snapshot interval", "0.0", "HDF5 snapshots inside the window [s]; 0: as outside", 0.0)};
+  time.sections = {fineWindow};
 
   SectionSpec tank = section("tank",
                              "A rectangular tank open at the top: walls at x min, x max and y min. It is the wall "
@@ -249,6 +262,10 @@ SectionSpec buildSchema() {
       positive("period", "", "wave period T [s] (regular)"),
       positive("depth", "", "still-water depth at the paddle h [m], for the theory (regular)"),
       real("ramp periods", "2.0", "periods over which the motion ramps up smoothly", 0.0),
+      real("stroke", "0.0",
+           "paddle stroke S [m] (regular); 0: the first-order stroke for the target height. A calibrated stroke "
+           "replaces theory where the waves are nonlinear or the numerical flume damps them",
+           0.0),
       text("motion file", "none", "CSV of time [s], displacement [m] >= 0 towards the fluid (table)")};
 
   SectionSpec output = section("output", "What is written, and how often.");

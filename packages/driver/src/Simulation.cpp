@@ -44,6 +44,14 @@ std::string clock(double seconds) {
 // despite the rounding of the accumulated time.
 bool reached(double time, double target, double dt) { return time >= target - 1.0e-6 * dt; }
 
+// The next output time after `time` on the grid of multiples of interval (interval 0: the next step).
+double nextOutputTime(double time, double interval, double dt) {
+  if (!(interval > 0.0)) return time;
+  double next = interval * (std::floor(time / interval) + 1.0);
+  while (reached(time, next, dt)) next += interval;  // time sits on (or within round-off of) a grid point
+  return next;
+}
+
 }  // namespace
 
 Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm,
@@ -52,6 +60,7 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
   case_ = validateCase(caseList, options_.caseSource);
   method_ = methodFromName(case_.get<std::string>("method"));
   parameters_ = operatorParameters(case_);
+  setUpFineWindow();
   {
     // Every rank generates the whole case, then keeps its share; the generated set is freed here.
     const ParticleSet all = buildInitialParticles(case_);
@@ -88,6 +97,26 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
 
 Simulation::~Simulation() = default;
 
+void Simulation::setUpFineWindow() {
+  const auto& w = case_.sublist("time").sublist("fine window");
+  if (!w.get<bool>("enabled")) return;
+  const std::string path = options_.caseSource + ": " + caseRootName + "/time/fine window";
+  for (const char* key : {"start", "end", "dt"}) {
+    if (!w.isParameter(key)) throw CaseError(path + "/" + key + ": required when the fine window is enabled");
+  }
+  fineWindow_.enabled = true;
+  fineWindow_.start = w.get<double>("start");
+  fineWindow_.end = w.get<double>("end");
+  fineWindow_.dt = w.get<double>("dt");
+  fineWindow_.probeInterval = w.get<double>("probe interval");
+  fineWindow_.snapshotInterval = w.get<double>("snapshot interval");
+  if (!(fineWindow_.end > fineWindow_.start)) {
+    std::ostringstream msg;
+    msg << path << ": end (" << fineWindow_.end << " s) must come after start (" << fineWindow_.start << " s)";
+    throw CaseError(msg.str());
+  }
+}
+
 PrescribedBody Simulation::setUpWavemaker(const HostParticles& initial) {
   const auto& w = case_.sublist("wavemaker");
   const std::string path = options_.caseSource + ": " + caseRootName + "/wavemaker";
@@ -112,7 +141,15 @@ PrescribedBody Simulation::setUpWavemaker(const HostParticles& initial) {
       throw CaseError(path + ": " + e.what() + " (the design needs gravity pointing down)");
     }
     wavemakerDescription_ = wavemakerDesign_.describe();
-    const PistonMotion motion(wavemakerDesign_.stroke, wavemakerDesign_.period, w.get<double>("ramp periods"), true);
+    paddleStroke_ = wavemakerDesign_.stroke;
+    if (w.get<double>("stroke") > 0.0) {
+      paddleStroke_ = w.get<double>("stroke");
+      std::ostringstream note;
+      note << "\nwavemaker: stroke set in the case: S = " << paddleStroke_ << " m (" << paddleStroke_ / wavemakerDesign_.stroke
+           << " x the first-order stroke)";
+      wavemakerDescription_ += note.str();
+    }
+    const PistonMotion motion(paddleStroke_, wavemakerDesign_.period, w.get<double>("ramp periods"), true);
     body.motion = [motion](double t) { return motion.at(t); };
   } else {
     const std::string file = w.get<std::string>("motion file");
@@ -139,14 +176,42 @@ std::vector<double> Simulation::probePressures() const {
   return trimps::probePressures(probes_, distributed_->particles(), *comm_);
 }
 
+bool Simulation::inFineWindow(double t) const {
+  return fineWindow_.enabled && t >= fineWindow_.start * (1.0 - 1.0e-12) && t < fineWindow_.end * (1.0 - 1.0e-12);
+}
+
+double Simulation::probeIntervalAt(double t) const {
+  return inFineWindow(t) ? fineWindow_.probeInterval : case_.sublist("output").get<double>("probe interval");
+}
+
+double Simulation::snapshotIntervalAt(double t) const {
+  if (inFineWindow(t) && fineWindow_.snapshotInterval > 0.0) return fineWindow_.snapshotInterval;
+  return case_.sublist("output").get<double>("snapshot interval");
+}
+
 double Simulation::nextTimeStep() const {
   const auto& t = case_.sublist("time");
   double dt = t.get<double>("dt");
+  if (fineWindow_.enabled) {
+    // Into and out of the window the step changes by about 5 % a step, not at once: MPS's source
+    // (n* - n0) / (n0 dt^2) turns a sudden ten-fold cut of dt into a hundred-fold pressure jump that
+    // scatters the fluid (measured: the flip-through flume at l0 = 8 mm). With dt <= dt_w + a d, d the
+    // distance in time to the window, successive steps shrink or grow by the factor (1 - a).
+    constexpr double taper = 0.05;
+    const double distance = time_ < fineWindow_.start ? fineWindow_.start - time_
+                                                      : (inFineWindow(time_) ? 0.0 : time_ - fineWindow_.end);
+    dt = std::min(dt, fineWindow_.dt + taper * distance);
+  }
   if (t.get<std::string>("step control") == "courant") {
     const double speed = fluidSpeed();
     if (speed > 0.0) dt = std::min(dt, t.get<double>("courant number") * parameters_.spacing / speed);
     const double nu = case_.sublist("physics").get<double>("kinematic viscosity");
     if (nu > 0.0) dt = std::min(dt, 0.25 * parameters_.spacing * parameters_.spacing / nu);
+  }
+  // Land exactly on the fine window's start, so that it is run at its own step from its first instant.
+  if (fineWindow_.enabled && time_ < fineWindow_.start * (1.0 - 1.0e-12)) {
+    const double untilWindow = fineWindow_.start - time_;
+    if (untilWindow < dt * (1.0 + 1.0e-9)) return untilWindow;
   }
   // Land exactly on the end time rather than overshooting it.
   const double remaining = t.get<double>("end") - time_;
@@ -208,8 +273,8 @@ RunStatus Simulation::run() {
   const bool writer = comm_->getRank() == 0;
   const auto& output = case_.sublist("output");
   const double end = case_.sublist("time").get<double>("end");
-  const double snapshotInterval = output.get<double>("snapshot interval");
-  const double probeInterval = output.get<double>("probe interval");
+  const double firstSnapshotInterval = output.get<double>("snapshot interval");
+  const double firstProbeInterval = output.get<double>("probe interval");
   const auto wallStart = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
 
@@ -248,19 +313,26 @@ RunStatus Simulation::run() {
   }
   writeSnapshot();
 
-  double nextSnapshot = snapshotInterval > 0.0 ? snapshotInterval : end;
-  double nextProbe = probeInterval;
+  double nextSnapshot = firstSnapshotInterval > 0.0 ? firstSnapshotInterval : end;
+  double nextProbe = firstProbeInterval;
+  bool fineWindowEntered = false;
   StepReport report;
   try {
     while (time_ < end * (1.0 - 1.0e-12)) {
       report = step();
       const double t0 = wall();
+      if (!fineWindowEntered && inFineWindow(time_)) {  // the window's rows and snapshots start at its start
+        fineWindowEntered = true;
+        nextProbe = std::min(nextProbe, time_);
+        if (fineWindow_.snapshotInterval > 0.0) nextSnapshot = std::min(nextSnapshot, time_);
+      }
+      const double probeInterval = probeIntervalAt(time_), snapshotInterval = snapshotIntervalAt(time_);
       const bool probeRow = reached(time_, nextProbe, report.dt);
       std::vector<double> probeValues, sensorValues;
       if (probeRow) {
         probeValues = probePressures();
         if (!sensors_.empty()) sensorValues = this->sensorValues();
-        while (reached(time_, nextProbe, report.dt)) nextProbe += probeInterval > 0.0 ? probeInterval : report.dt;
+        nextProbe = nextOutputTime(time_, probeInterval, report.dt);
       }
       // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
       agreeOnFailure(*comm_, [&] {
@@ -280,7 +352,7 @@ RunStatus Simulation::run() {
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
       if (reached(time_, nextSnapshot, report.dt) || last) {
         writeSnapshot();
-        while (reached(time_, nextSnapshot, report.dt)) nextSnapshot += snapshotInterval > 0.0 ? snapshotInterval : end;
+        nextSnapshot = snapshotInterval > 0.0 ? nextOutputTime(time_, snapshotInterval, report.dt) : end;
       }
       printProgress(report, wall(), statistics_.steps == 1 || last);
     }
@@ -462,7 +534,8 @@ void Simulation::writeSummary() const {
     wavemaker.set("motion", case_.sublist("wavemaker").get<std::string>("motion")).set("paddle particles", paddleParticles_);
     if (d.period > 0.0) {
       wavemaker.set("height", d.height).set("period", d.period).set("depth", d.depth).set("wavelength", d.wavelength)
-          .set("kh", d.kh).set("height over stroke", d.heightOverStroke).set("stroke", d.stroke)
+          .set("kh", d.kh).set("height over stroke", d.heightOverStroke).set("first-order stroke", d.stroke)
+          .set("stroke", paddleStroke_)
           .set("steepness", d.steepness).set("steepness limit", d.steepnessLimit).set("ursell number", d.ursell)
           .set("breaks", d.breaks());
     }

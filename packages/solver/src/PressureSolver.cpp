@@ -153,13 +153,20 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
   setupTimer.start();
   auto& kept = *persistent_;
   const auto nonConstMatrix = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
-  // Particles that change owner change the row map. The hierarchy is set up again for each new
-  // matrix, with the new coordinates on level 0 (the repartitioning reads them); when the row map
+  // Particles that change owner change the row map. The hierarchy is built anew for each matrix,
+  // with this step's coordinates on level 0 (the repartitioning reads them); when the row map
   // changed, the Belos problem, which keeps vectors of the old map, is made anew as well.
   // Map::isSameAs is collective.
+  //
+  // Anew, not MueLu::ReuseTpetraPreconditioner: in Trilinos 13.2 the reuse path re-checks its cached
+  // level vectors with Map::isSameAs, a collective call made only on ranks whose cached vector of
+  // that level exists. When repartitioning moves a coarse level to other ranks between two set-ups,
+  // one rank enters the all-reduce and the other never does: the run hangs (seen on 2 ranks in the
+  // flip-through flume at l0 = 4 mm, step 101, right after the first particle changed owner). A
+  // new hierarchy has no cached vectors, and the set-up work is the same ("reuse: type" none).
   const bool sameRows = !kept.rowMap.is_null() && matrix->getRowMap()->isSameAs(*kept.rowMap);
   kept.rowMap = matrix->getRowMap();
-  if (kept.preconditioner.is_null()) {
+  {
     Teuchos::ParameterList mueluParameters = muelu_;
     // On several ranks the fine level must not be the coarse level: a direct coarse solve of a level
     // spread over ranks gives a wrong preconditioner and CG stalls (measured: residual 1.7 after 500
@@ -174,13 +181,6 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
     mueluParameters.sublist("user data").set("Coordinates", coordinates);
     const Teuchos::RCP<Operator> asOperator = nonConstMatrix;
     kept.preconditioner = MueLu::CreateTpetraPreconditioner(asOperator, mueluParameters);
-  } else {
-    // The particles moved since the last set-up (and may have changed owner): the repartitioning
-    // must see this step's coordinates.
-    kept.preconditioner->GetHierarchy()->GetLevel(0)->Set(
-        "Coordinates", MueLu::TpetraMultiVector_To_XpetraMultiVector<Scalar, LocalOrdinal, GlobalOrdinal, Node>(coordinates));
-    // A full set-up of the same hierarchy for the new matrix ("reuse: type" none by default).
-    MueLu::ReuseTpetraPreconditioner(nonConstMatrix, *kept.preconditioner);
   }
   setupTimer.stop();
 

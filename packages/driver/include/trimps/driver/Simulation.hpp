@@ -88,6 +88,10 @@ class Simulation {
 
  private:
   double nextTimeStep() const;
+  void setUpFineWindow();  //!< reads time/fine window; throws CaseError on an empty window
+  bool inFineWindow(double t) const;
+  double probeIntervalAt(double t) const;     //!< the probe interval in force at time t
+  double snapshotIntervalAt(double t) const;  //!< the snapshot interval in force at time t
   double fluidSpeed() const;  //!< collective: the fastest fluid particle
   //! The wavemaker section: the paddle's particles (the tank's left wall above the floor) and its
   //! motion; throws CaseError on an unusable design or motion file.
@@ -104,6 +108,13 @@ class Simulation {
   KindCounts counts_;
   std::vector<Probe> probes_;
   Sensors sensors_;
+  //! The case's time/fine window: a smaller step and denser output between start and end.
+  struct FineWindow {
+    bool enabled = false;
+    double start = 0.0, end = 0.0, dt = 0.0, probeInterval = 0.0, snapshotInterval = 0.0;
+  };
+  FineWindow fineWindow_;
+  double paddleStroke_ = 0.0;  //!< the stroke the paddle moves with (theory or the case's calibrated value)
   std::string wavemakerDescription_;  //!< the design and its checks, printed at the start of run()
   RegularWaveDesign wavemakerDesign_;
   long long paddleParticles_ = 0;

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Runs the flip-through impact (flip_through.yaml) with MPS, CMPS and CMPS-HS, then analyses the
+# wall pressure as the seed's Fig. 6 and the pressure field around the impact (Figs. 3 and 5).
+# usage: examples/flip_through/run_all.sh [BUILD_DIR] [OUTPUT_ROOT] [coarse|full] [-- extra trimps options]
+#   full (default): the seed's l0 = 4 mm, the case file as it is.
+#   coarse: l0 = 8 mm with the stroke and the fine window calibrated for it (a few minutes per method).
+# Ranks: set TRIMPS_RANKS=N to run each method on N MPI ranks.
+# Writes OUTPUT_ROOT/{MPS,CMPS,CMPS-HS}/ (each summary.json gains an 'impact analysis' section),
+# OUTPUT_ROOT/fig6_wall_pressure.{png,csv}, OUTPUT_ROOT/fig5_pressure_fields.png and
+# OUTPUT_ROOT/impact.csv (peak, its t~ and the dropout count per method, also printed).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-$here/../../build}
+root=${2:-output/flip_through}
+size=${3:-full}
+shift $(( $# > 3 ? 3 : $# ))
+[[ "${1:-}" == "--" ]] && shift
+trimps=$build/src/trimps
+[[ -x $trimps ]] || { echo "run_all.sh: no trimps at $trimps (build first: cmake --build $build)" >&2; exit 2; }
+source "$here/../mpi_launcher.sh"
+source "$here/sizes.sh"
+case $size in
+  full) options=("${full_options[@]}"); window=("${full_window[@]}") ;;
+  coarse) options=("${coarse_options[@]}"); window=("${coarse_window[@]}") ;;
+  *) echo "run_all.sh: size must be coarse or full, not '$size'" >&2; exit 2 ;;
+esac
+for method in MPS CMPS CMPS-HS; do
+  echo "=== $method ($size)"
+  start=$SECONDS
+  "${launcher[@]}" "$trimps" "$here/flip_through.yaml" --set "method=$method" --output "$root/$method" --quiet \
+    "${options[@]}" "$@"
+  echo "$method: $((SECONDS - start)) s wall"
+done
+/usr/bin/python3 "$here/plot_impact.py" "$root/MPS" "$root/CMPS" "$root/CMPS-HS" --window "${window[@]}" \
+  --png "$root/fig6_wall_pressure.png" --csv "$root/fig6_wall_pressure.csv" --table "$root/impact.csv" \
+  --snapshots-png "$root/fig5_pressure_fields.png"
