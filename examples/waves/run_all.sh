@@ -2,7 +2,7 @@
 # Runs the flat flume (flat_flume.yaml) and the standing wave (standing_wave.yaml) with MPS, CMPS
 # and CMPS-HS and compares them with linear theory (plot_waves.py).
 # usage: examples/waves/run_all.sh [BUILD_DIR] [OUTPUT_ROOT] [-- extra trimps options]
-# Ranks: set TRIMPS_RANKS=N to run each case on N MPI ranks. About 5 min (flume) and 1.5 min
+# Ranks: set TRIMPS_RANKS=N to run each case on N MPI ranks. About 9 min (flume) and 1.1 min
 # (tank) per method on one core at l0 = 1 cm.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

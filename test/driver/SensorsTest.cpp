@@ -6,6 +6,7 @@
 
 #include <Teuchos_DefaultComm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -41,6 +42,9 @@ Teuchos::ParameterList stillWater(const std::string& method) {
   }
   c.sublist("force sensors").sublist("left wall").set("x0", 0.0).set("y0", 0.0).set("x1", 0.0).set("y1", 0.28);
   c.sublist("wave gauges").sublist("middle").set("x", width / 2);
+  // Half a spacing off the middle gauge's position relative to the lattice (2.5 l0 from it), so the
+  // two gauges see the lattice's columns at different offsets.
+  c.sublist("wave gauges").sublist("middle volume").set("x", width / 2 + 0.02).set("measure", "volume").set("floor", 0.0);
   c.sublist("surge front").set("enabled", true);
   return c;
 }
@@ -120,6 +124,34 @@ TEST(Sensors, GaugeAndFrontOfStillWater) {
   const Series& s = runOnce("CMPS-HS");
   EXPECT_NEAR(s.mean("middle"), depth, 0.02 * depth);
   EXPECT_NEAR(s.mean("surge front"), width, 0.5 * spacing);
+}
+
+// The volume gauge counts fluid area, l0^2 a particle, under a hat window 4 l0 wide: on the
+// initial lattice the hat weights of the columns sum to one wherever the gauge sits (a hat whose
+// half-width is a whole number of spacings is a partition of unity), so it reads the depth exactly
+// (to round-off); later only particles' sideways drift across the window changes it, which in
+// still water is a small fraction of l0: 0.5 % of H bounds it (measured below).
+TEST(Sensors, VolumeGaugeReadsTheStillWaterDepth) {
+  trimps::SimulationOptions options;
+  options.quiet = true;
+  trimps::Simulation simulation(stillWater("CMPS-HS"), Teuchos::DefaultComm<int>::getComm(), options);
+  const auto& names = simulation.sensors().columnNames();
+  const size_t column = std::find(names.begin(), names.end(), "middle volume") - names.begin();
+  ASSERT_LT(column, names.size());
+  EXPECT_NEAR(simulation.sensorValues()[column], depth, 1.0e-12) << "on the initial lattice";
+
+  const Series& s = runOnce("CMPS-HS");
+  std::cout << "volume gauge: mean " << s.mean("middle volume") << " m (std " << s.deviation("middle volume")
+            << "); top gauge: mean " << s.mean("middle") << " m (std " << s.deviation("middle") << ")\n";
+  EXPECT_NEAR(s.mean("middle volume"), depth, 0.005 * depth);
+}
+
+// Standard MPS, whose surface particles jitter: the top measure follows the highest one, the
+// volume measure averages the strip, so it fluctuates less.
+TEST(Sensors, VolumeGaugeFluctuatesLessThanTheTopGauge) {
+  const Series& s = runOnce("MPS");
+  std::cout << "MPS: std " << s.deviation("middle volume") << " m volume, " << s.deviation("middle") << " m top\n";
+  EXPECT_LT(s.deviation("middle volume"), s.deviation("middle"));
 }
 
 void expectRejected(Teuchos::ParameterList c, const std::string& fragment) {

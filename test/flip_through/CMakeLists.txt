@@ -17,3 +17,9 @@ add_test(NAME flip_through_first_migration_np2
           --output ${CMAKE_CURRENT_BINARY_DIR}/first_migration --set method=MPS --set time/end=0.12
           --set "time/fine window/enabled=false")
 set_tests_properties(flip_through_first_migration_np2 PROPERTIES LABELS "mpi" PROCESSORS 2 TIMEOUT 180)
+
+# The stroke calibration's wave cutting (calibrate_stroke.wall_levels) on synthetic wall records
+# with known crests and troughs: a second.
+add_test(NAME flip_through_calibration_wall_levels
+  COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_wall_levels.py)
+set_tests_properties(flip_through_calibration_wall_levels PROPERTIES LABELS "validation" TIMEOUT 60)

@@ -2,7 +2,7 @@
 # closed tank's standing wave. The scripts' docstrings give each tolerance's basis.
 
 # Flat flume (issue 5): period, wavenumber and height of the paddle's waves against first-order
-# wavemaker theory, with MPS (l0 = h/20, 5 s simulated; about 3 min on 2 ranks).
+# wavemaker theory, with MPS (l0 = h/20, dt = 0.5 ms, 5 s simulated; about 7.5 min on 2 ranks).
 add_test(NAME flat_flume_first_order_np2
   COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_flat_flume.py $<TARGET_FILE:trimps>
           ${PROJECT_SOURCE_DIR}/examples/waves/flat_flume.yaml ${CMAKE_CURRENT_BINARY_DIR}/flat_flume MPS

@@ -3,29 +3,26 @@
 
 usage: check_flat_flume.py TRIMPS CASE.yaml WORK_DIR METHOD [MPIEXEC ARGS...]
 
-Runs examples/waves/flat_flume.yaml (h = 0.2 m, H = 2 cm, T = 0.8 s, l0 = h/20, 5 s) with METHOD
-and fits the first harmonic at the gauges 2, 3, 4 and 5 depths from the paddle, each over whole
-periods of its steady window (the full-height train, no reflection yet: waves.FlatFlume). Checks:
+Runs examples/waves/flat_flume.yaml (h = 0.2 m, H = 2 cm, T = 0.8 s, l0 = h/20, dt = T/1600, 5 s)
+with METHOD and fits the first harmonic at the gauges 1 to 5 depths from the paddle, each over
+whole periods of its steady window (the full-height train, no reflection yet: waves.FlatFlume).
+Checks (measured with MPS at dt = 0.5 ms on 1 and 2 ranks; at 1 ms in brackets):
 
-  - period: the dominant period at the gauge 2 depths out (a cosine fitted with free frequency
-    over its three steady periods) is within 2 % of T: a wave train not at the paddle's period (a
-    seiche of the flume, a wrong paddle frequency) misses by far. Measured 0.798 s (1 rank), 0.798 s
-    (2 ranks), 0.789 s (H = 4 cm). Only that gauge: further out the windows hold two periods of
-    MPS's irregular train and the fitted period scatters by 2-5 % (printed).
-  - wavenumber: the slope of the first-harmonic phase over the gauges is within 12 % of linear
-    theory's k. MPS's waves are expected about 7 % short of it at l0 = h/20: its standing wave
-    (examples/waves/standing_wave.yaml) oscillates 4.7 % fast, and at the paddle's frequency that
-    is a k lower by d(omega)/c_g, 7 %. Measured -2.5 % (1 rank), -8.1 % (2 ranks), -6.9 % (H = 4 cm):
-    realisations of MPS's noisy train scatter by about 5 %. The bound catches a wrong depth or
-    period in the waves, not a deep-water k (-11 %).
-  - height: H1 at the gauge 2 depths out is between 65 % and 105 % of the target H the first-order
-    stroke was designed for. This bounds gross errors; it is not agreement: half or double the
-    stroke, or the deep-water transfer function (H/S = 2: 33 % low) fail it, a shallow-water
-    stroke (6 % off) would pass. Measured 0.79 (1 rank), 0.71 (2 ranks), 0.79 (H = 4 cm): the
-    scheme's numerical damping takes 10-20 % within one depth of the paddle and about 0.3-0.8 /m
-    after (H0 and kappa of H1(x) = H0 exp(-kappa x) are printed). Agreement within a tolerance a
-    lab would accept is the open part of issue 5 (README, "Known limitation").
-Prints every gauge's numbers. Exit 0 when every check holds.
+  - generation: H1 one depth from the paddle is within 15 % of the target H the first-order stroke
+    was designed for. Basis: at one depth the paddle's evanescent modes still add or take a few
+    per cent, and the flume's damping (kappa ~ 0.5 /m, below) takes 10 % over that depth; a wrong
+    transfer function (deep water: 33 % low; shallow water: +6 %, passes) or a paddle that loses
+    stroke misses. Measured 0.896, 0.913 (0.84, 0.86).
+  - period: the dominant period two depths out (a cosine fitted with free frequency over three
+    steady periods) within 3 % of T: a train not at the paddle's period (a seiche of the flume,
+    4.3 s; a wrong paddle frequency) misses by far. Measured +1.5 %, +1.1 % (-0.3 %): the fit on
+    MPS's irregular train scatters by 1-2 %.
+  - wavenumber: the slope of the first-harmonic phase over the gauges 2 to 5 depths out within 8 %
+    of linear theory's k. Measured -1.4 %, -3.5 % (-2.5 %, -8.1 %); a deep-water k is 11 % off.
+  - propagation: the mean H1 over the gauges 2 to 5 depths out at least 0.6 of H. This is a bound
+    on the scheme's numerical damping, not agreement: MPS at h/20 loses a third of the height
+    within 5 depths (measured 0.70 and 0.71; 0.62-0.64 at dt = 1 ms). README, "Known limitation".
+Prints every gauge's numbers and the fit H1 = H0 exp(-kappa x). Exit 0 when every check holds.
 """
 import os
 import sys
@@ -36,9 +33,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "examples", "waves"))
 import waves  # noqa: E402
 
 FLUME = waves.FLAT_FLUME  # examples/waves/flat_flume.yaml
-PERIOD_TOLERANCE = 0.02
-WAVE_NUMBER_TOLERANCE = 0.12
-NEAR_GAUGE_BOUNDS = (0.65, 1.05)
+GENERATION_TOLERANCE = 0.15
+PERIOD_TOLERANCE = 0.03
+WAVE_NUMBER_TOLERANCE = 0.08
+PROPAGATION_MINIMUM = 0.6
 
 
 def main():
@@ -48,29 +46,34 @@ def main():
     run = waves.run_case(launcher, trimps, case, work, method)
 
     gauges, skipped, fit = waves.analyse_flume(run, FLUME)
-    failures = [f"gauge at {x} m: only {n} whole periods in its steady window"
-                for x, n in skipped if x >= 2.0 * FLUME.depth - 1e-9]
-    far = [g for g in gauges if g["x"] >= 2.0 * FLUME.depth - 1e-9]
-    for g in far:
-        print(f"gauge x = {g['x']:.2f} m ({g['x'] / FLUME.depth:.0f} depths): {g['start']:.2f}-{g['end']:.2f} s "
+    failures = [f"gauge at {x} m: only {n} whole periods in its steady window" for x, n in skipped]
+    for g in gauges:
+        print(f"gauge x = {g['x']:.2f} m ({g['x'] / FLUME.depth:.1f} depths): {g['start']:.2f}-{g['end']:.2f} s "
               f"({g['periods']} periods), mean level {g['mean']:.4f} m, H1 = {g['height']:.5f} m "
               f"({g['height'] / FLUME.height:.3f} of theory), period {g['period']:.4f} s")
-    if len(far) < 3:
-        failures.append(f"only {len(far)} gauges 2 or more depths out have a steady window")
+    near = [g for g in gauges if abs(g["x"] - FLUME.depth) < 1e-9]
+    far = [g for g in gauges if g["x"] >= 2.0 * FLUME.depth - 1e-9]
+    if not near or len(far) < 3:
+        failures.append(f"the case needs a gauge one depth out and three or more 2 to 5 depths out "
+                        f"with steady windows (found {len(near)} and {len(far)})")
     else:
-        nearest = far[0]
-        if abs(nearest["period"] / FLUME.period - 1.0) > PERIOD_TOLERANCE:
-            failures.append(f"gauge at {nearest['x']} m: period {nearest['period']} s, not within "
+        generated = near[0]["height"] / FLUME.height
+        if abs(generated - 1.0) > GENERATION_TOLERANCE:
+            failures.append(f"H1 one depth out is {generated:.3f} of theory, not within {GENERATION_TOLERANCE:.0%}")
+        period = far[0]["period"]
+        if abs(period / FLUME.period - 1.0) > PERIOD_TOLERANCE:
+            failures.append(f"gauge at {far[0]['x']} m: period {period:.4f} s, not within "
                             f"{PERIOD_TOLERANCE:.0%} of {FLUME.period} s")
-        near = nearest["height"] / FLUME.height
-        if not NEAR_GAUGE_BOUNDS[0] <= near <= NEAR_GAUGE_BOUNDS[1]:
-            failures.append(f"H1 at {nearest['x']} m is {near:.3f} of theory, outside {NEAR_GAUGE_BOUNDS}")
         k = fit["wave_number"]
-        print(f"exponential fit: H0 = {fit['paddle_height']:.5f} m ({fit['paddle_height'] / FLUME.height:.3f} of "
-              f"theory {FLUME.height} m), decay kappa = {fit['decay']:.3f} /m; wavenumber {k:.3f} /m "
+        print(f"exponential fit over 2-5 depths: H0 = {fit['paddle_height']:.5f} m ({fit['paddle_height'] / FLUME.height:.3f} "
+              f"of theory {FLUME.height} m), decay kappa = {fit['decay']:.3f} /m; wavenumber {k:.3f} /m "
               f"({k / FLUME.k:.3f} of theory {FLUME.k:.3f} /m)")
         if abs(k / FLUME.k - 1.0) > WAVE_NUMBER_TOLERANCE:
             failures.append(f"wavenumber {k:.3f} /m, not within {WAVE_NUMBER_TOLERANCE:.0%} of {FLUME.k:.3f} /m")
+        mean_far = sum(g["height"] for g in far) / len(far) / FLUME.height
+        print(f"mean H1 over 2-5 depths: {mean_far:.3f} of theory")
+        if mean_far < PROPAGATION_MINIMUM:
+            failures.append(f"mean H1 over 2-5 depths is {mean_far:.3f} of theory, below {PROPAGATION_MINIMUM}")
     for f in failures:
         print("FAIL:", f)
     sys.exit(1 if failures else 0)

@@ -239,10 +239,17 @@ SectionSpec buildSchema() {
   forceSensors.keys = {real("x0", "", "x of the segment's first end [m]"), real("y0", "", "y of the first end [m]"),
                        real("x1", "", "x of the second end [m]"), real("y1", "", "y of the second end [m]")};
   SectionSpec waveGauges = section(
-      "wave gauges", "Named surface gauges: sensors.csv gets '<name>', the highest fluid surface (the top of the "
-                     "highest fluid particle, y + l0/2) within l0 of x [m]; empty (nan) where no water is.",
+      "wave gauges", "Named surface gauges: sensors.csv gets '<name>', the water level at x [m]. The top measure: "
+                     "the highest fluid surface (the top of the highest fluid particle, y + l0/2) within l0 of x; "
+                     "empty (nan) where no water is. The volume measure, like a laboratory gauge that averages "
+                     "over its width: the floor plus the fluid area per unit length of a strip 4 l0 wide, each "
+                     "particle counting l0^2 with a hat weight 1 - |x_j - x| / (2 l0), so that a particle "
+                     "crossing the strip's edge changes nothing at once; for a flat floor away from walls.",
       false, SectionKind::Collection);
-  waveGauges.keys = {real("x", "", "x of the gauge [m], inside the tank")};
+  waveGauges.keys = {real("x", "", "x of the gauge [m], inside the tank"),
+                     choice("measure", "top", "top: the highest particle; volume: the strip's water volume",
+                            {"top", "volume"}),
+                     real("floor", "0.0", "elevation of the (flat) floor under a volume gauge [m]")};
   SectionSpec surgeFront = section(
       "surge front", "The leading edge of the fluid body moving in +x: sensors.csv gets 'surge front' [m], the "
                      "right edge (x + l0/2) of the run of l0-wide columns holding fluid that starts at the fluid's "

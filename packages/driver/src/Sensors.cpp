@@ -177,7 +177,9 @@ Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, 
   const auto& gauges = c.sublist("wave gauges");
   for (auto it = gauges.begin(); it != gauges.end(); ++it) {
     const std::string path = root + "/wave gauges/" + gauges.name(it);
-    WaveGauge g{gauges.name(it), gauges.sublist(gauges.name(it)).get<double>("x")};
+    const auto& spec = gauges.sublist(gauges.name(it));
+    WaveGauge g{gauges.name(it), spec.get<double>("x"), spec.get<std::string>("measure") == "volume",
+                spec.get<double>("floor")};
     if (!(g.x > xMin_ && g.x < xMax_)) {
       std::ostringstream msg;
       msg << source << ": " << path << "/x: " << g.x << " m is outside " << rangeName << " (" << xMin_ << ", " << xMax_
@@ -232,6 +234,19 @@ std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& 
     sums.push_back(force);
   }
   for (const auto& g : gauges_) {
+    if (g.volume) {
+      // Fluid area per unit length under a hat window of half-width 2 l0 (integral 1): a particle
+      // stands for l0^2 of fluid, and one entering the strip starts at weight 0, so the level moves
+      // continuously with the particles instead of jumping by a particle as the top measure can.
+      const double halfWidth = 2.0 * l0;
+      double area = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double d = std::abs(position(j, 0) - g.x);
+        if (isFluid(kind(j)) && d < halfWidth) area += (1.0 - d / halfWidth) / halfWidth * l0 * l0;
+      }
+      sums.push_back(area);
+      continue;
+    }
     double top = -std::numeric_limits<double>::infinity();
     for (int j = 0; j < n; ++j) {
       if (isFluid(kind(j)) && std::abs(position(j, 0) - g.x) < l0) top = std::max(top, position(j, 1) + 0.5 * l0);
@@ -250,7 +265,15 @@ std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& 
     values.push_back(globalSums[k + 2] > 0.0 ? globalSums[k + 1] / globalSums[k + 2] : notANumber);
   }
   for (size_t s = 0; s < force_.size(); ++s) values.push_back(globalSums[k++]);
-  for (double top : globalMaxima) values.push_back(std::isfinite(top) ? top : notANumber);
+  size_t m = 0;
+  for (const auto& g : gauges_) {
+    if (g.volume) {
+      values.push_back(g.floor + globalSums[k++]);
+    } else {
+      const double top = globalMaxima[m++];
+      values.push_back(std::isfinite(top) ? top : notANumber);
+    }
+  }
 
   if (surgeFront_) {
     // Columns of width l0 across the tank that hold fluid; the body starts at the leftmost one.

@@ -525,7 +525,10 @@ void Simulation::writeSummary() const {
                      .set("wall particles", static_cast<long long>(f.wallParticles.size())));
   }
   for (const auto& g : sensors_.waveGauges()) {
-    sensors.push(JsonValue::object().set("name", g.name).set("type", "wave gauge").set("x", g.x));
+    auto gauge = JsonValue::object().set("name", g.name).set("type", "wave gauge").set("x", g.x);
+    gauge.set("measure", g.volume ? "volume" : "top");
+    if (g.volume) gauge.set("floor", g.floor);
+    sensors.push(gauge);
   }
   if (sensors_.tracksSurgeFront()) sensors.push(JsonValue::object().set("name", "surge front").set("type", "surge front"));
   JsonValue wavemaker = JsonValue::object();

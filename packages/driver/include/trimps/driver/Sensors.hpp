@@ -55,6 +55,8 @@ class Sensors {
   struct WaveGauge {
     std::string name;
     double x;
+    bool volume = false;  //!< the volume measure (else the highest particle)
+    double floor = 0.0;   //!< the floor's elevation under a volume gauge [m]
   };
   const std::vector<PressureSensor>& pressureSensors() const { return pressure_; }
   const std::vector<ForceSensor>& forceSensors() const { return force_; }
