@@ -179,6 +179,9 @@ TEST(Sensors, PlacementErrorsAreRejectedWithTheSensorNamed) {
   auto outsideGauge = stillWater("CMPS");
   outsideGauge.sublist("wave gauges").sublist("middle").set("x", 0.5);
   expectRejected(outsideGauge, "wave gauges/middle/x: 0.5 m is outside the tank interior");
+  auto volumeAtWall = stillWater("CMPS");
+  volumeAtWall.sublist("wave gauges").sublist("middle volume").set("x", 0.01);
+  expectRejected(volumeAtWall, "wave gauges/middle volume: a volume gauge at x = 0.01 m is within 2 l0");
   auto clash = stillWater("CMPS");
   clash.sublist("wave gauges").sublist("left 0 raw").set("x", 0.1);
   expectRejected(clash, "two sensors give sensors.csv the column 'left 0 raw'");

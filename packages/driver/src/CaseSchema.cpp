@@ -244,7 +244,8 @@ SectionSpec buildSchema() {
                      "empty (nan) where no water is. The volume measure, like a laboratory gauge that averages "
                      "over its width: the floor plus the fluid area per unit length of a strip 4 l0 wide, each "
                      "particle counting l0^2 with a hat weight 1 - |x_j - x| / (2 l0), so that a particle "
-                     "crossing the strip's edge changes nothing at once; for a flat floor away from walls.",
+                     "crossing the strip's edge changes nothing at once; for a flat floor, at least 2 l0 from the side "
+                     "walls.",
       false, SectionKind::Collection);
   waveGauges.keys = {real("x", "", "x of the gauge [m], inside the tank"),
                      choice("measure", "top", "top: the highest particle; volume: the strip's water volume",

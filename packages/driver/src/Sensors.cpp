@@ -186,6 +186,13 @@ Sensors::Sensors(const Teuchos::ParameterList& c, const HostParticles& initial, 
           << ")";
       throw CaseError(msg.str());
     }
+    if (g.volume && (g.x - 2.0 * spacing_ < xMin_ || g.x + 2.0 * spacing_ > xMax_)) {
+      std::ostringstream msg;
+      msg << source << ": " << path << ": a volume gauge at x = " << g.x << " m is within 2 l0 (" << 2.0 * spacing_
+          << " m) of " << rangeName << "'s ends (" << xMin_ << ", " << xMax_
+          << "): its strip would be cut and read low; move it or use measure: top";
+      throw CaseError(msg.str());
+    }
     gauges_.push_back(g);
     columns_.push_back(g.name);
   }
