@@ -11,11 +11,11 @@ One stroke has one free parameter, so it matches one number: the swing crest + t
 the default) or the trough alone (--match trough); the crest and trough reached are reported
 apart. The wall gauge's crest is the flip-through jet's run-up, which answers the stroke steeply
 (l0 = 8 mm, CMPS-HS: -8 % stroke took the crest from +7.9 to +4.7 cm, the trough only from -2.2
-to -1.9 cm), so the trough is the better-conditioned target. Each iteration runs the case without its fine window up
-to T1, measures every complete wave in [T0, T1] at the gauge (from one down-crossing of the still
-water level to the next; the crest: the highest level between them; the trough: the lowest), and
-rescales the stroke by target / measured (swing or trough; both grow with the stroke; the
-rescaling is damped by half to stay clear of breaking on the way). The default window, 6.0-8.4 s,
+to -1.9 cm), so the trough is the better-conditioned target. Each iteration runs the case without
+its fine window up to T1, measures every complete wave in [T0, T1] at the gauge (from one
+down-crossing of the still water level to the next; the crest: the highest level between them; the
+trough: the lowest), and rescales the stroke by target / measured (swing or trough; both grow with
+the stroke; the rescaling is damped by half to stay clear of breaking on the way). The default window, 6.0-8.4 s,
 holds the third wave, the one whose impact flip_through.yaml analyses: its trough near 7.1 s and
 its crest near 7.5 s, between down-crossings near 6.3 and 7.9 s. Writes OUTPUT_DIR/calibration.csv
 and prints the stroke to put in the case file (wavemaker/stroke).

@@ -128,6 +128,10 @@ class FlatFlume:
         self.k = wave_number(self.omega, depth, gravity)
         self.group_velocity = group_velocity(self.omega, depth, gravity)
 
+    def far_field(self, gauges):
+        """The gauges 2 or more depths from the paddle, outside its evanescent near field."""
+        return [g for g in gauges if g["x"] >= 2.0 * self.depth - 1e-9]
+
     def steady_window(self, x, end_time):
         """Where the gauge at x sees the full-height wave train and no reflection yet: from the
         ramp's end carried to x at the group velocity, plus one period for the front's spread, to
@@ -168,7 +172,7 @@ def analyse_flume(run_dir, flume=FLAT_FLUME):
         period = damped_oscillation_fit(time, columns[name], start, end, flume.period)[0]
         gauges.append(dict(x=x, start=start, end=end, periods=periods, mean=mean, height=height,
                            period=period, phase=phase))
-    far = [g for g in gauges if g["x"] >= 2.0 * flume.depth - 1e-9]
+    far = flume.far_field(gauges)
     fit = {}
     if len(far) >= 2:
         h0, kappa = exponential_decay_fit([g["x"] for g in far], [g["height"] for g in far])

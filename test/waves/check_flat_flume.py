@@ -52,7 +52,7 @@ def main():
               f"({g['periods']} periods), mean level {g['mean']:.4f} m, H1 = {g['height']:.5f} m "
               f"({g['height'] / FLUME.height:.3f} of theory), period {g['period']:.4f} s")
     near = [g for g in gauges if abs(g["x"] - FLUME.depth) < 1e-9]
-    far = [g for g in gauges if g["x"] >= 2.0 * FLUME.depth - 1e-9]
+    far = FLUME.far_field(gauges)
     if not near or len(far) < 3:
         failures.append(f"the case needs a gauge one depth out and three or more 2 to 5 depths out "
                         f"with steady windows (found {len(near)} and {len(far)})")
