@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "trimps/driver/CaseError.hpp"
+#include "trimps/driver/CaseSchema.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {
@@ -66,6 +67,7 @@ constexpr double courantNumber = 0.2;
 const char* usage =
     "usage: trimps_benchmark [--spacings L0,L0,...] [--steps N] [--method MPS|CMPS|CMPS-HS]\n"
     "                        [--tolerance TOL] [--csv FILE] [--output-root DIR] [--keep-output]\n"
+    "                        [--set key=value ...]\n"
     "       trimps_benchmark --scaling [--spacings L0,...] [--steps N] [--warmup W] [--method M]\n"
     "                        [--tolerance TOL] [--csv FILE] [--rank-csv FILE]\n"
     "\n"
@@ -76,7 +78,9 @@ const char* usage =
     "iterations, million particle-steps per second and the PPE tolerance. --csv also writes the\n"
     "table as CSV. Run directories go below DIR (default /tmp) and are removed unless --keep-output.\n"
     "Defaults: --spacings 0.00365,0.002,0.001 --steps 20 --method CMPS-HS, the library's Belos\n"
-    "tolerance. In parallel: mpirun -np 2 trimps_benchmark ...\n"
+    "tolerance. --set overrides a case key as trimps --set does, e.g.\n"
+    "--set 'solver/preconditioner rebuild interval=10' --set solver/MueLu/smoother:\\ type=CHEBYSHEV.\n"
+    "In parallel: mpirun -np 2 trimps_benchmark ...\n"
     "\n"
     "--scaling: the strong-scaling measurement (default spacing 0.146/230 m, about 1.17e5 particles,\n"
     "W = 3 warm-up steps, then N measured steps through Simulation::step(), no output): ms/step by\n"
@@ -99,6 +103,10 @@ struct Options {
   bool spacingsGiven = false;
   int warmup = 3;
   std::string rankCsv;
+  std::vector<std::string> overrides;  // --set key=value, applied to the case last
+  double physicsTime = 0.0;            // > 0: steps = ceil(T / dt) per spacing, at most maxSteps
+  int maxSteps = 1000000;
+  bool stream = false;
 };
 
 struct UsageError : std::runtime_error {
@@ -162,6 +170,14 @@ Options parseOptions(int argc, char** argv) {
       o.csv = value();
     } else if (arg == "--output-root") {
       o.outputRoot = value();
+    } else if (arg == "--physics-time") {
+      o.physicsTime = parseReal(value(), arg);
+    } else if (arg == "--max-steps") {
+      o.maxSteps = parseCount(value(), arg, 1);
+    } else if (arg == "--stream") {
+      o.stream = true;
+    } else if (arg == "--set") {
+      o.overrides.push_back(value());
     } else if (arg == "--keep-output") {
       o.keepOutput = true;
     } else {
@@ -174,6 +190,14 @@ Options parseOptions(int argc, char** argv) {
 }
 
 double timeStep(double spacing) { return courantNumber * spacing / std::sqrt(2.0 * gravity * columnHeight); }
+
+//! The steps run at one spacing: --steps, or with --physics-time T the steps that cover T (at most
+//! --max-steps).
+long long stepsAt(const Options& o, double spacing) {
+  if (!(o.physicsTime > 0.0)) return o.steps;
+  const auto steps = static_cast<long long>(std::ceil(o.physicsTime / timeStep(spacing) - 1e-9));
+  return std::min<long long>(steps, o.maxSteps);
+}
 
 //! The dam-break case at one spacing, as the contents of the case file's `trimps` key.
 Teuchos::ParameterList damBreakCase(const Options& o, double spacing, const std::string& directory) {
@@ -190,7 +214,9 @@ Teuchos::ParameterList damBreakCase(const Options& o, double spacing, const std:
   time.set("dt", dt);
   // The driver lands exactly on the end time: o.steps steps. The scaling mode calls step() itself
   // (warm-up + measured steps) and keeps one step in hand, so that every step has the full dt.
-  time.set("end", o.scaling ? (o.warmup + o.steps + 1) * dt : o.steps * dt);
+  time.set("end", o.scaling ? (o.warmup + o.steps + 1) * dt : stepsAt(o, spacing) * dt);
+  // The leading fluid particle's x at the end: the check that settings compared solve the same flow.
+  c.sublist("surge front").set("enabled", true);
   auto& tank = c.sublist("geometry").sublist("tank");
   tank.set("x min", 0.0);
   tank.set("x max", tankLength);
@@ -211,6 +237,7 @@ Teuchos::ParameterList damBreakCase(const Options& o, double spacing, const std:
   auto& solver = c.sublist("solver");
   solver.set("failure policy", "continue");  // time every step; failures are counted in the table
   if (o.tolerance > 0.0) solver.sublist("Belos").set("Convergence Tolerance", o.tolerance);
+  for (const std::string& assignment : o.overrides) trimps::applyOverride(c, assignment);
   return c;
 }
 
@@ -224,9 +251,23 @@ struct Row {
   double iterationsMean = 0.0;
   int iterationsMax = 0;
   long long failures = 0;
+  long long setups = 0;            // MueLu hierarchies built
+  double nonzerosMean = 0.0;       // of the PPE matrix, global
+  double front = 0.0;              // surge front at the end [m]
+  double peakBytesPerParticle = 0.0;  // peak resident memory (VmHWM) summed over ranks / particles
   double tolerance = 0.0;
   std::string status;
 };
+
+//! This process's peak resident set size [bytes] (VmHWM in /proc/self/status; 0 if unreadable).
+double peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);
+  }
+  return 0.0;
+}
 
 double maxOverRanks(const trimps::Comm& comm, double value) {
   double result = value;
@@ -270,6 +311,12 @@ Row runOne(const Options& o, double spacing, const std::string& directory,
   row.iterationsMean = s.steps ? static_cast<double>(s.ppeIterationsTotal) / s.steps : 0.0;
   row.iterationsMax = s.ppeIterationsMax;
   row.failures = s.ppeFailures;
+  row.setups = s.preconditionerSetups;
+  row.nonzerosMean = s.steps ? static_cast<double>(s.ppeNonzerosTotal) / s.steps : 0.0;
+  row.front = simulation.sensorValues().back();
+  double peak = peakResidentBytes();
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 1, &peak, &row.peakBytesPerParticle);
+  row.peakBytesPerParticle /= static_cast<double>(row.counts.total());
   row.tolerance = simulation.validatedCase().sublist("solver").sublist("Belos").get<double>("Convergence Tolerance");
   return row;
 }
@@ -282,24 +329,27 @@ double megaParticleSteps(const Row& r) {
 void printTable(std::ostream& out, const std::vector<Row>& rows) {
   char line[512];
   std::snprintf(line, sizeof(line),
-                "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s | %8s %8s %9s %s\n", "l0 [m]",
-                "fluid", "wall", "dummy", "total", "steps", "total", "neighbor", "operator", "assembly", "precond",
-                "CG", "output", "PPE it", "max", "fail", "Mpart*st", "setup s", "tolerance", "status");
+                "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s %6s | %8s %8s %9s %8s %6s %s\n",
+                "l0 [m]", "fluid", "wall", "dummy", "total", "steps", "total", "neighbor", "operator", "assembly",
+                "precond", "CG", "output", "PPE it", "max", "fail", "setups", "Mpart*st", "setup s", "tolerance", "front",
+                "peak", "status");
   out << line;
-  std::snprintf(line, sizeof(line), "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s | %8s %8s %9s\n",
-                "", "", "", "", "", "", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "mean",
-                "", "", "per s", "", "");
+  std::snprintf(line, sizeof(line),
+                "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s %6s | %8s %8s %9s %8s %6s\n", "", "",
+                "", "", "", "", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "mean", "", "",
+                "AMG", "per s", "", "", "x [m]", "KB/p");
   out << line;
   for (const auto& r : rows) {
     std::snprintf(line, sizeof(line),
-                  "%9.6f %7lld %6lld %6lld %7lld %5lld | %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f | %6.1f %5d %4lld | "
-                  "%8.3f %8.2f %9.1e %s\n",
+                  "%9.6f %7lld %6lld %6lld %7lld %5lld | %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f | %6.1f %5d %4lld %6lld | "
+                  "%8.3f %8.2f %9.1e %8.5f %6.2f %s\n",
                   r.spacing, r.counts.fluid, r.counts.wall, r.counts.dummy, r.counts.total(), r.steps,
                   perStep(r.wallSeconds, r.steps), perStep(r.phases.neighborSearch, r.steps),
                   perStep(r.phases.operators, r.steps), perStep(r.phases.assembly, r.steps),
                   perStep(r.phases.preconditionerSetup, r.steps), perStep(r.phases.solve, r.steps),
-                  perStep(r.phases.output, r.steps), r.iterationsMean, r.iterationsMax, r.failures, megaParticleSteps(r),
-                  r.setupSeconds, r.tolerance, r.status.c_str());
+                  perStep(r.phases.output, r.steps), r.iterationsMean, r.iterationsMax, r.failures, r.setups,
+                  megaParticleSteps(r), r.setupSeconds, r.tolerance, r.front, r.peakBytesPerParticle / 1024.0,
+                  r.status.c_str());
     out << line;
   }
 }
@@ -310,7 +360,8 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
   out << "spacing,dt,ranks,fluid,wall,dummy,total,steps,ms_per_step_total,ms_per_step_neighbor_search,"
          "ms_per_step_operators,ms_per_step_matrix_assembly,ms_per_step_preconditioner_setup,ms_per_step_cg_solve,"
          "ms_per_step_output,ppe_iterations_mean,ppe_iterations_max,ppe_failures,million_particle_steps_per_s,"
-         "setup_seconds,ppe_tolerance,status\n";
+         "setup_seconds,ppe_tolerance,preconditioner_setups,ppe_nonzeros_mean,surge_front_m,peak_bytes_per_particle,"
+         "status\n";
   out.precision(10);
   for (const auto& r : rows) {
     out << r.spacing << "," << r.dt << "," << r.ranks << "," << r.counts.fluid << "," << r.counts.wall << ","
@@ -319,7 +370,8 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
         << perStep(r.phases.assembly, r.steps) << "," << perStep(r.phases.preconditionerSetup, r.steps) << ","
         << perStep(r.phases.solve, r.steps) << "," << perStep(r.phases.output, r.steps) << "," << r.iterationsMean
         << "," << r.iterationsMax << "," << r.failures << "," << megaParticleSteps(r) << "," << r.setupSeconds << ","
-        << r.tolerance << "," << r.status << "\n";
+        << r.tolerance << "," << r.setups << "," << r.nonzerosMean << "," << r.front << "," << r.peakBytesPerParticle
+        << "," << r.status << "\n";
   }
 }
 
@@ -663,6 +715,31 @@ int runScalingBenchmark(const Options& o, const std::string& base, const Teuchos
   return code;
 }
 
+//! --stream: the machine's memory bandwidth, for the roofline. Every rank at once runs STREAM's
+//! triad a[i] = b[i] + s c[i] on arrays far larger than the caches (3 x 2^24 doubles, 384 MiB per
+//! rank), 10 times; the best time counts 24 bytes per element (two reads, one write; the write
+//! allocate's extra read not counted, as STREAM does). Prints the aggregate over ranks.
+int runStream(const Teuchos::RCP<const trimps::Comm>& comm) {
+  const size_t n = size_t(1) << 24;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  double best = 1e30;
+  for (int repeat = 0; repeat < 10; ++repeat) {
+    comm->barrier();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i];
+    comm->barrier();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  double check = a[n / 2], sum = 0.0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 1, &check, &sum);
+  if (comm->getRank() == 0) {
+    const double bytes = 24.0 * static_cast<double>(n) * comm->getSize();
+    std::printf("stream triad: %d rank(s), %.1f GB/s aggregate (%.1f GB/s per rank), best of 10 (check %.0f)\n",
+                comm->getSize(), bytes / best / 1e9, bytes / best / 1e9 / comm->getSize(), sum);
+  }
+  return 0;
+}
+
 int runBenchmark(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& comm) {
   const bool root = comm->getRank() == 0;
   Options o;
@@ -680,12 +757,16 @@ int runBenchmark(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& 
   long long pid = root ? static_cast<long long>(getpid()) : 0;
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(pid));
   const std::string base = (std::filesystem::path(o.outputRoot) / ("trimps_benchmark_" + std::to_string(pid))).string();
+  if (o.stream) return runStream(comm);
   if (o.scaling) return runScalingBenchmark(o, base, comm);
 
   if (root) {
     std::cout << "trimps_benchmark: 2D dam break, column " << columnWidth << " m x " << columnHeight << " m, tank "
               << tankLength << " m x " << tankHeight << " m, 2 wall + 2 dummy layers, method " << o.method << ", "
-              << o.steps << " steps per spacing, dt = 0.2 l0 / sqrt(2 g H), " << comm->getSize()
+              << (o.physicsTime > 0.0 ? "steps covering " + std::to_string(o.physicsTime) + " s (at most " +
+                                            std::to_string(o.maxSteps) + ")"
+                                      : std::to_string(o.steps) + " steps")
+              << " per spacing, dt = 0.2 l0 / sqrt(2 g H), " << comm->getSize()
               << " rank(s); times are the maximum over ranks; total = the whole run (incl. the first and "
               << "last snapshot) per step; Mpart*st per s = total particles x steps / total time / 1e6\n"
               << std::endl;

@@ -201,6 +201,53 @@ TEST(CellList, SeesPositionsAsTheyAreWhenQueried) {
   EXPECT_EQ(hits[0].dx, 0.25);
 }
 
+//! The query particles walk their candidates, the others the 3x3 block of cells: the same
+//! neighbours in the same order with the same bits, so that keeping candidates changes no result.
+//! The block walk is reached by building the same positions with no query particle.
+TEST(CellList, CandidatesGiveTheBlockWalkInItsOrder) {
+  const std::vector<Point> p = awkwardCloud(0.0084, -0.3, 0.17, 10, 11u);
+  const VectorView v = toView(p);
+  const int n = static_cast<int>(p.size());
+  trimps::GlobalIdView key("key", n);
+  Kokkos::parallel_for(trimps::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) { key(i) = (7919LL * i) % 10007; });
+  CellList queries, blocks;
+  queries.build(v, 0.0084, n, key);
+  blocks.build(v, 0.0084, 0, key);
+  long long pairs = 0;
+  for (int i = 0; i < n; ++i)
+    for (double radius : {0.0084, 0.005}) {
+      const std::vector<Hit> a = cellListNeighbours(queries, i, radius);
+      const std::vector<Hit> b = cellListNeighbours(blocks, i, radius);
+      ASSERT_EQ(a.size(), b.size()) << "particle " << i;
+      for (size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a[k].j, b[k].j) << "particle " << i << ", position " << k;
+        EXPECT_EQ(a[k].dx, b[k].dx);
+        EXPECT_EQ(a[k].dy, b[k].dy);
+        EXPECT_EQ(a[k].r, b[k].r);
+      }
+      pairs += static_cast<long long>(a.size());
+    }
+  EXPECT_GT(pairs, 0);
+}
+
+//! After the particles move (each by up to 0.1 h in x and y, as the prediction moves them before the
+//! collision step queries the same list), a query of radius 0.5 h still finds exactly the pairs
+//! within 0.5 h of the new positions: they were within 0.5 h + 2 x 0.15 h < h at the build.
+TEST(CellList, FindsCloseNeighboursAfterParticlesMove) {
+  std::vector<Point> p = awkwardCloud(0.0084, -0.3, 0.17, 10, 13u);
+  VectorView v = toView(p);
+  CellList list;
+  list.build(v, 0.0084);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> d(-0.1 * 0.0084, 0.1 * 0.0084);
+  for (Point& q : p) {
+    q.x += d(rng);
+    q.y += d(rng);
+  }
+  Kokkos::deep_copy(v, toView(p));
+  expectSameNeighbours(p, list, 0.5 * 0.0084);
+}
+
 //! A non-finite position (NaN or inf, a blown-up run) throws std::runtime_error; a non-positive
 //! or NaN cell size throws std::invalid_argument.
 TEST(CellList, RejectsNonFinitePositionsAndBadCellSize) {

@@ -133,8 +133,9 @@ TEST(PoissonSystem, DistributedSceneHoldsEveryParticleOnceWithItsNeighbours) {
 }
 
 //! Unknowns are the fluid and wall particles, dummies have none. Rows are the owned unknowns in
-//! local (== global id) order, each particle's row on exactly one rank, numbered contiguously rank
-//! by rank (PoissonMatrix.hpp: Amesos2's direct solves need indices without gaps); columns are the
+//! local (== global id) order, each particle's row on exactly one rank, its global index the
+//! particle's id minus the dummies below it (PoissonMatrix.hpp: Amesos2's direct solves need
+//! indices without gaps; a fixed index lets a preconditioner outlive migration); columns are the
 //! owned unknowns, then the ghost unknowns, and a ghost's column has its owner's global row index;
 //! unknownOfParticle() is the local row / column index. (Exact integer comparisons.)
 TEST(PoissonSystem, NumbersFluidAndWallParticles) {
@@ -162,12 +163,13 @@ TEST(PoissonSystem, NumbersFluidAndWallParticles) {
   EXPECT_EQ(static_cast<int>(columnMap->getNodeNumElements()), nextColumn);
   for (int u = 0; u < numRows; ++u) EXPECT_EQ(columnMap->getGlobalElement(u), rowMap->getGlobalElement(u));
 
-  // contiguous numbering, rank by rank: this rank's rows start after the lower ranks' rows
-  long long first = 0;
-  const long long mine = numRows;
-  Teuchos::scan(*worldComm(), Teuchos::REDUCE_SUM, mine, Teuchos::outArg(first));
-  first -= mine;
-  for (int u = 0; u < numRows; ++u) EXPECT_EQ(rowMap->getGlobalElement(u), first + u) << "row " << u;
+  // the global row index of a particle: its global id minus the dummies with smaller ids, so 0..N-1
+  // without gaps and independent of the owner (a preconditioner survives migration)
+  std::vector<long long> indexOfId(particles, -1);
+  for (long long g = 0, next = 0; g < particles; ++g)
+    if (carriesPressure(a.scene.cloud.kind[g])) indexOfId[g] = next++;
+  for (int i = 0; i < a.local.particles.size(); ++i)
+    if (unknownOf[i] >= 0) EXPECT_EQ(columnMap->getGlobalElement(unknownOf[i]), indexOfId[a.local.ids[i]]) << a.local.ids[i];
 
   // every pressure particle has one row; the column of every local copy (owned or ghost) of a
   // particle has the global index of that particle's row on its owner

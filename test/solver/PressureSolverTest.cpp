@@ -448,4 +448,133 @@ TEST(PressureSolver, ReusedSolverSolvesASystemOnANewRowMap) {
   }
 }
 
+std::vector<double> otherSource(const TankScene& scene, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> s(-2.0e4, 2.0e4);
+  std::vector<double> source(scene.cloud.size(), 0.0);
+  for (int i = 0; i < scene.cloud.size(); ++i)
+    if (carriesPressure(scene.cloud.kind[i])) source[i] = s(rng);
+  return source;
+}
+
+//! The next system after particles changed owner, solved with the hierarchy of the first (rebuild
+//! interval 10): the fluid moved by 0.6 l0 in x and y (across the boxes' faces, so that on several
+//! ranks particles migrate) and a new source. No set-up, the vectors moved to the hierarchy's rows
+//! and back, and the solution as accurate as a fresh solve's (the residual-based bound of the tests
+//! above, against the dense direct solution of the moved tank).
+TEST(PressureSolver, ReusedHierarchySolvesAfterMigration) {
+  TankScene scene = makeTankScene();
+  Teuchos::ParameterList belos = defaultBelosParameters();
+  belos.set("Convergence Tolerance", 1e-10);
+  PreconditionerReuse reuse;
+  reuse.rebuildInterval = 10;
+  PressureSolver solver(belos, multilevelMueLuParameters(), reuse);
+  PoissonSystem system(worldComm());
+
+  LocalScene l = distributeScene(scene, worldComm());
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
+  system.solution()->putScalar(0.0);
+  const SolveReport built = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  ASSERT_TRUE(built.converged);
+  EXPECT_TRUE(built.preconditionerBuilt);
+
+  const double shift = 0.6 * scene.parameters.spacing;
+  for (int i = 0; i < scene.cloud.size(); ++i)
+    if (scene.cloud.kind[i] == kFluid) {
+      scene.cloud.x[i] += shift;
+      scene.cloud.y[i] += shift;
+    }
+  scene.source = otherSource(scene, 4242u);
+  {
+    auto position = Kokkos::create_mirror_view(l.particles.position);
+    Kokkos::deep_copy(position, l.particles.position);
+    for (int i = 0; i < l.numOwned; ++i) {
+      position(i, 0) = scene.cloud.x[l.ids[i]];
+      position(i, 1) = scene.cloud.y[l.ids[i]];
+    }
+    Kokkos::deep_copy(l.particles.position, position);
+  }
+  const RedistributionReport redistribution = l.distributed->redistribute();
+  if (worldComm()->getSize() > 1) EXPECT_GT(redistribution.migrated, 0) << "the move must change owners";
+  l.particles = l.distributed->particles();
+  setUpLocal(l, scene.parameters, scene.freeSurface, scene.source);
+  system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
+  system.solution()->putScalar(0.0);
+  const SolveReport reused = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  EXPECT_FALSE(reused.preconditionerBuilt);
+  EXPECT_EQ(reused.setups, 0);
+  ASSERT_TRUE(reused.converged) << reused.iterations << " iterations, residual " << reused.relativeResidual;
+  EXPECT_LE(reused.relativeResidual, 1e-10);
+  if (worldComm()->getRank() == 0)
+    std::cout << redistribution.migrated << " particles changed owner; " << built.iterations << " iterations built, "
+              << reused.iterations << " reused\n";
+
+  ScalarView pressure("pressure", l.particles.size());
+  system.scatterSolution(pressure);
+  const Solved solved = gatherSolution(*worldComm(), l, pressure, scene.cloud.size());
+  EXPECT_EQ(solved.ghostMismatches, 0);
+  const DenseSystem dense = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
+  const ErrorAndBound e = errorAgainstDense(dense, solved.pressure);
+  EXPECT_LE(e.error, e.bound);
+  EXPECT_LT(e.error, 1e-6 * e.exact);
+}
+
+//! Reuse never turns a solvable system into a failure: with "Maximum Iterations" set to what a
+//! fresh hierarchy needs for a much changed system (particles moved by up to 0.3 l0), the stale
+//! hierarchy runs out of iterations, and the solver builds a new one and solves again from the same
+//! starting guess: one set-up in the call, after the failed attempt; converged, and the iteration
+//! count holds both attempts.
+TEST(PressureSolver, FailedSolveWithAReusedHierarchyIsRedoneWithANewOne) {
+  TankScene scene = makeTankScene();
+  TankScene movedScene = scene;
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> d(-0.3 * scene.parameters.spacing, 0.3 * scene.parameters.spacing);
+  for (int i = 0; i < movedScene.cloud.size(); ++i)
+    if (movedScene.cloud.kind[i] == kFluid) {
+      movedScene.cloud.x[i] += d(rng);
+      movedScene.cloud.y[i] += d(rng);
+    }
+  movedScene.particles = toParticles(movedScene.cloud);
+  movedScene.list.build(movedScene.particles.position, movedScene.parameters.largestRadius());
+  movedScene.source = otherSource(scene, 31u);
+
+  // what a fresh hierarchy needs for the moved system
+  Teuchos::ParameterList belos = defaultBelosParameters();
+  belos.set("Convergence Tolerance", 1e-10);
+  int freshIterations = 0;
+  {
+    PressureSolver fresh(belos, multilevelMueLuParameters());
+    PoissonSystem system(worldComm());
+    const LocalScene l = distributeScene(movedScene, worldComm());
+    system.assemble(l.list, l.particles, l.halo(), l.source, movedScene.parameters, movedScene.dt);
+    system.solution()->putScalar(0.0);
+    const SolveReport r = fresh.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+    ASSERT_TRUE(r.converged);
+    freshIterations = r.iterations;
+  }
+  belos.set("Maximum Iterations", freshIterations);
+  PreconditionerReuse reuse;
+  reuse.rebuildInterval = 10;
+  PressureSolver solver(belos, multilevelMueLuParameters(), reuse);
+  PoissonSystem system(worldComm());
+  {
+    const LocalScene l = distributeScene(scene, worldComm());
+    system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
+    system.solution()->putScalar(0.0);
+    ASSERT_TRUE(solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates()).converged);
+  }
+  const LocalScene l = distributeScene(movedScene, worldComm());
+  system.assemble(l.list, l.particles, l.halo(), l.source, movedScene.parameters, movedScene.dt);
+  system.solution()->putScalar(0.0);
+  const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  if (worldComm()->getRank() == 0)
+    std::cout << "fresh " << freshIterations << " iterations; reused then rebuilt: " << r.iterations << " in all, "
+              << r.setups << " set-up(s)\n";
+  EXPECT_EQ(r.setups, 1);
+  EXPECT_TRUE(r.preconditionerBuilt);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.relativeResidual, 1e-10);
+  EXPECT_GT(r.iterations, freshIterations);  // the stale attempt's iterations are counted
+}
+
 }  // namespace

@@ -298,7 +298,17 @@ SectionSpec buildSchema() {
                         "abort: stop the run with exit code 3 when a solve does not converge; continue: "
                         "report it on stderr, count it in summary.json and go on",
                         {"abort", "continue"}),
-                 boolean("warm start", "true", "start CG from the previous step's pressure")};
+                 boolean("warm start", "true", "start CG from the previous step's pressure"),
+                 integer("preconditioner rebuild interval", "10",
+                         "steps one MueLu hierarchy serves before it is built anew (1: every step); a reused "
+                         "hierarchy is that of an earlier matrix, so CG needs a few more iterations to the same "
+                         "tolerance (dam break, 50k particles: 12.9 instead of 11.6 a step, the set-up cost a "
+                         "tenth); a solve that fails with a reused hierarchy is redone with a new one",
+                         1, 100000),
+                 real("preconditioner rebuild growth", "1.5",
+                      "build the hierarchy anew at the next step when a solve took more than this factor times "
+                      "(plus one) the iterations of the solve right after the last set-up",
+                      1.0)};
   solver.sections = {belos, muelu};
 
   SectionSpec distribution = section(

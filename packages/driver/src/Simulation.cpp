@@ -83,7 +83,10 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
                                                       : options_.outputDirectory;
 
   const auto& solverList = case_.sublist("solver");
-  solver_ = std::make_unique<PressureSolver>(solverList.sublist("Belos"), solverList.sublist("MueLu"));
+  PreconditionerReuse reuse;
+  reuse.rebuildInterval = solverList.get<int>("preconditioner rebuild interval");
+  reuse.iterationGrowth = solverList.get<double>("preconditioner rebuild growth");
+  solver_ = std::make_unique<PressureSolver>(solverList.sublist("Belos"), solverList.sublist("MueLu"), reuse);
   StepOptions stepOptions;
   stepOptions.gravityY = case_.sublist("physics").get<double>("gravity");
   stepOptions.kinematicViscosity = case_.sublist("physics").get<double>("kinematic viscosity");
@@ -225,6 +228,8 @@ StepReport Simulation::step() {
   ++statistics_.steps;
   statistics_.simulatedTime = time_;
   statistics_.ppeIterationsTotal += report.solve.iterations;
+  statistics_.ppeNonzerosTotal += report.assembly.globalNonzeros;
+  statistics_.preconditionerSetups += report.solve.setups;
   statistics_.ppeIterationsMax = std::max(statistics_.ppeIterationsMax, report.solve.iterations);
   statistics_.worstRelativeResidual = std::max(statistics_.worstRelativeResidual, report.solve.relativeResidual);
   statistics_.isolatedParticleSteps += report.assembly.isolatedParticles;
@@ -467,6 +472,7 @@ void Simulation::writeSummary() const {
   ppe.set("unknowns", counts_.fluid + counts_.wall)
       .set("iterations mean", static_cast<double>(statistics_.ppeIterationsTotal) / steps)
       .set("iterations max", statistics_.ppeIterationsMax)
+      .set("preconditioner setups", statistics_.preconditionerSetups)
       .set("failures", statistics_.ppeFailures)
       .set("tolerance", solver_->tolerance())
       .set("worst relative residual", statistics_.worstRelativeResidual)

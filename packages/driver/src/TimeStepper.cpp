@@ -72,10 +72,10 @@ StepReport TimeStepper::advance(double dt) {
   ParticleSet& p = particles_;
   const Comm& comm = *distributed_.comm();
   const double cellSize = parameters_.largestRadius();
-  auto buildNeighbors = [&] {
+  auto buildNeighbors = [&](bool withCandidates) {
     PhaseTimer t(times_.neighborSearch);
     // A non-finite position throws on one rank only; every rank must leave the step together.
-    agreeOnFailure(comm, [&] { neighbors_.build(p.position, cellSize, p.numOwned, p.globalId); });
+    agreeOnFailure(comm, [&] { neighbors_.build(p.position, cellSize, p.numOwned, p.globalId, withCandidates); });
   };
   auto owned = std::make_pair(0, p.numOwned);
 
@@ -87,8 +87,8 @@ StepReport TimeStepper::advance(double dt) {
     Kokkos::deep_copy(Kokkos::subview(startPosition_, owned, Kokkos::ALL), Kokkos::subview(p.position, owned, Kokkos::ALL));
   }
   const Halo& halo = distributed_.halo();
-  {  // 1. explicit prediction, neighbours at r^k
-    buildNeighbors();
+  {  // 1. explicit prediction, neighbours at r^k (two kernels: not worth the candidate lists)
+    buildNeighbors(false);
     {
       PhaseTimer t(times_.operators);
       if (options_.kinematicViscosity > 0.0) {
@@ -117,7 +117,7 @@ StepReport TimeStepper::advance(double dt) {
     halo.refresh(p.position, p.velocity);
   }
   {  // 3. neighbours, number density and free surface at r*
-    buildNeighbors();
+    buildNeighbors(true);
     PhaseTimer t(times_.operators);
     computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, p.numberDensity);
     const int surface = detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),

@@ -44,7 +44,8 @@ void CellList::build(const VectorView& position, double cellSize) {
   build(position, cellSize, static_cast<int>(position.extent(0)), GlobalIdView());
 }
 
-void CellList::build(const VectorView& position, double cellSize, int numQueries, const GlobalIdView& sortKey) {
+void CellList::build(const VectorView& position, double cellSize, int numQueries, const GlobalIdView& sortKey,
+                     bool withCandidates) {
   if (!(cellSize > 0.0)) throw std::invalid_argument("CellList::build: cell size must be positive");
   const int n = static_cast<int>(position.extent(0));
   if (numQueries < 0 || numQueries > n) throw std::invalid_argument("CellList::build: numQueries out of range");
@@ -52,12 +53,14 @@ void CellList::build(const VectorView& position, double cellSize, int numQueries
     throw std::invalid_argument("CellList::build: sort key and positions differ in length");
   position_ = position;
   numQueries_ = numQueries;
+  hasCandidates_ = false;
   cellSize_ = cellSize;
   inverseCellSize_ = 1.0 / cellSize;
   if (n == 0) {
     numCellsX_ = numCellsY_ = 1;
     cellOffset_ = IntView("trimps::CellList::cellOffset", 2);
     particleInCell_ = IntView("trimps::CellList::particleInCell", 0);
+    if (withCandidates) buildCandidates();
     return;
   }
   const BoundingBox box = boundingBox(position);
@@ -128,6 +131,43 @@ void CellList::build(const VectorView& position, double cellSize, int numQueries
           slots(b + 1) = value;
         }
       });
+  if (withCandidates) buildCandidates();
+}
+
+void CellList::buildCandidates() {
+  // Count, scan, fill, as for the cells. Until the fill the candidate lists are empty, so the walks
+  // below go over the blocks (forEachInBlock).
+  const int numQueries = numQueries_;
+  candidateOffset_ = IntView("trimps::CellList::candidateOffset", numQueries + 1);
+  candidate_ = IntView("trimps::CellList::candidate", 0);
+  const IntView offset = candidateOffset_;
+  const double cellSize2 = cellSize_ * cellSize_;
+  const CellList self = *this;
+  const VectorView position = position_;
+  Kokkos::parallel_for(
+      "trimps::CellList::CountCandidates", RangePolicy(0, numQueries), KOKKOS_LAMBDA(const int i) {
+        int count = 0;
+        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2, [&](int, double, double, double) { ++count; });
+        offset(i + 1) = count;
+      });
+  int total = 0;
+  Kokkos::parallel_scan(
+      "trimps::CellList::ScanCandidates", RangePolicy(0, numQueries),
+      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
+        running += offset(i + 1);
+        if (final) offset(i + 1) = running;
+      },
+      total);
+  candidate_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::CellList::candidate"), total);
+  const IntView candidate = candidate_;
+  Kokkos::parallel_for(
+      "trimps::CellList::FillCandidates", RangePolicy(0, numQueries), KOKKOS_LAMBDA(const int i) {
+        int next = offset(i);
+        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2, [&](int j, double, double, double) {
+          candidate(next++) = j;
+        });
+      });
+  hasCandidates_ = true;
 }
 
 }  // namespace trimps

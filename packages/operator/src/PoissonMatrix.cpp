@@ -4,6 +4,7 @@
 //! no directory lookup: the halo knows who owns each ghost).
 #include "trimps/operator/PoissonMatrix.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -19,15 +20,50 @@ namespace trimps {
 static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible,
               "PoissonSystem needs host-accessible particle views");
 
+void PoissonSystem::updateParticlesWithoutUnknown(const ParticleSet& particles) {
+  // The set changes only when particles are added or change kind, which a run never does: check it
+  // (one reduction) and gather it anew only then.
+  std::vector<long long> mine;
+  for (int i = 0; i < particles.numOwned; ++i)
+    if (!carriesPressure(particles.kind(i))) mine.push_back(particles.globalId(i));
+  const long long total = globalSum(*comm_, static_cast<long long>(mine.size()));
+  bool known = total == static_cast<long long>(withoutUnknown_.size());
+  for (size_t k = 0; known && k < mine.size(); ++k)
+    known = std::binary_search(withoutUnknown_.begin(), withoutUnknown_.end(), mine[k]);
+  if (!anyRank(*comm_, !known)) return;
+  const int ranks = comm_->getSize();
+  const int count = static_cast<int>(mine.size());
+  std::vector<int> counts(ranks);
+  Teuchos::gatherAll(*comm_, 1, &count, ranks, counts.data());
+  const int largest = *std::max_element(counts.begin(), counts.end());
+  std::vector<long long> padded(largest, -1), all(static_cast<size_t>(largest) * ranks);
+  std::copy(mine.begin(), mine.end(), padded.begin());
+  Teuchos::gatherAll(*comm_, largest, padded.data(), largest * ranks, all.data());
+  withoutUnknown_.clear();
+  for (long long id : all)
+    if (id >= 0) withoutUnknown_.push_back(id);
+  std::sort(withoutUnknown_.begin(), withoutUnknown_.end());
+}
+
 void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& halo) {
   const int n = particles.size();
   const int numOwned = particles.numOwned;
   if (halo.numOwned() != numOwned || halo.numGhosts() != particles.numGhosts())
     throw std::invalid_argument("PoissonSystem::assemble: the halo does not describe these particles");
+  updateParticlesWithoutUnknown(particles);
+  // A particle's global index is its global id minus the particles without an unknown below it:
+  // 0..N-1 over all ranks with no gaps (Amesos2's direct solves go wrong on gaps, see
+  // PressureSolverTest), and the same for the whole run wherever the particle is owned, so that a
+  // preconditioner built for an earlier step's rows still fits after particles change owner.
+  const std::vector<long long>& without = withoutUnknown_;
+  auto globalIndexOf = [&without](long long id) {
+    return static_cast<GlobalOrdinal>(id - (std::lower_bound(without.begin(), without.end(), id) - without.begin()));
+  };
   unknownOfParticle_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::unknownOfParticle"), n);
   dirichlet_ = IntView("trimps::PoissonSystem::dirichlet", n);
   Teuchos::Array<int> ghostOwners;
   std::vector<int> particleOf;
+  std::vector<GlobalOrdinal> ids;
   numRows_ = 0;
   for (int i = 0; i < n; ++i) {
     if (!carriesPressure(particles.kind(i))) {
@@ -36,6 +72,7 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
     }
     unknownOfParticle_(i) = static_cast<int>(particleOf.size());
     particleOf.push_back(i);
+    ids.push_back(globalIndexOf(particles.globalId(i)));
     if (i < numOwned) numRows_ = static_cast<int>(particleOf.size());  // owned unknowns come first
     else ghostOwners.push_back(halo.ghostOwner(i - numOwned));
   }
@@ -44,26 +81,24 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
                                numColumns_);
   for (int u = 0; u < numColumns_; ++u) particleOfUnknown_(u) = particleOf[u];
 
-  // Global row indices are contiguous, rank by rank: Amesos2's direct solvers (the coarse solve,
-  // or the whole solve when the hierarchy has one level) index their matrix by global row and go
-  // wrong when the indices have gaps, as particle ids of fluid and wall particles do. A ghost's
-  // index is its owner's, brought by a halo refresh.
-  long long firstRow = 0;
-  const long long myRows = numRows_;
-  Teuchos::scan(*comm_, Teuchos::REDUCE_SUM, myRows, Teuchos::outArg(firstRow));
-  firstRow -= myRows;
-  ScalarView globalRow(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::globalRow"), n);
-  for (int u = 0; u < numRows_; ++u) globalRow(particleOf[u]) = static_cast<double>(firstRow + u);
-  halo.refresh(globalRow);
-  std::vector<GlobalOrdinal> ids(numColumns_);
-  for (int u = 0; u < numColumns_; ++u)
-    ids[u] = u < numRows_ ? firstRow + u : static_cast<GlobalOrdinal>(globalRow(particleOf[u]));
+  const long long numUnknowns = globalSum(*comm_, static_cast<long long>(numRows_));
+  bool valid = true;
+  for (int u = 0; u < numColumns_; ++u) valid = valid && ids[u] >= 0 && ids[u] < numUnknowns;
+  if (anyRank(*comm_, !valid))
+    throw std::invalid_argument("PoissonSystem::assemble: particle global ids must be 0..n-1, each once");
 
+  // The rows stay the same object while no particle changes owner: the solver recognises its
+  // preconditioner's rows without comparing them.
+  const std::vector<GlobalOrdinal> rowIds(ids.begin(), ids.begin() + numRows_);
+  if (anyRank(*comm_, rowMap_.is_null() || rowIds != rowIds_)) {
+    const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+    rowMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(rowIds.data(), numRows_), 0, comm_));
+    rowIds_ = rowIds;
+  }
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  rowMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numRows_), 0, comm_));
   columnMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numColumns_), 0, comm_));
   importer_ = Teuchos::rcp(new Import(rowMap_, columnMap_, ghostOwners));
-  numUnknowns_ = static_cast<long long>(rowMap_->getGlobalNumElements());
+  numUnknowns_ = numUnknowns;
   rightHandSide_ = Teuchos::rcp(new Vector(rowMap_));
   solution_ = Teuchos::rcp(new Vector(rowMap_));
   coordinates_ = Teuchos::rcp(new MultiVector(rowMap_, spaceDim));

@@ -123,72 +123,123 @@ void normalizeSolverParameters(Teuchos::ParameterList& belos, Teuchos::Parameter
   convertIntegersToReals(muelu, *MueLu::MasterList::List());
 }
 
+namespace {
+
+using Preconditioner = MueLu::TpetraOperator<Scalar, LocalOrdinal, GlobalOrdinal, Node>;
+
+//! A preconditioner built on other rows (the same global indices, other owners) applied to vectors
+//! of these rows: the input is moved to the preconditioner's rows, and the result back. Only the
+//! entries of particles that changed owner since the set-up travel.
+class RedistributedOperator : public Operator {
+ public:
+  RedistributedOperator(Teuchos::RCP<const Operator> inner, Teuchos::RCP<const Map> rows)
+      : inner_(std::move(inner)), rows_(std::move(rows)), toInner_(Teuchos::rcp(new Import(rows_, inner_->getDomainMap()))) {}
+
+  Teuchos::RCP<const Map> getDomainMap() const override { return rows_; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return rows_; }
+  const Teuchos::RCP<const Map>& rows() const { return rows_; }
+
+  void apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode = Teuchos::NO_TRANS,
+             Scalar alpha = Teuchos::ScalarTraits<Scalar>::one(),
+             Scalar beta = Teuchos::ScalarTraits<Scalar>::zero()) const override {
+    const size_t columns = x.getNumVectors();
+    if (innerX_.is_null() || innerX_->getNumVectors() != columns) {
+      innerX_ = Teuchos::rcp(new MultiVector(inner_->getDomainMap(), columns, false));
+      innerY_ = Teuchos::rcp(new MultiVector(inner_->getRangeMap(), columns, false));
+      result_ = Teuchos::rcp(new MultiVector(rows_, columns, false));
+    }
+    innerX_->doImport(x, *toInner_, Tpetra::INSERT);
+    inner_->apply(*innerX_, *innerY_, mode);
+    result_->doExport(*innerY_, *toInner_, Tpetra::INSERT);  // the import, in reverse
+    y.update(alpha, *result_, beta);
+  }
+
+ private:
+  Teuchos::RCP<const Operator> inner_;
+  Teuchos::RCP<const Map> rows_;
+  Teuchos::RCP<const Import> toInner_;
+  mutable Teuchos::RCP<MultiVector> innerX_, innerY_, result_;
+};
+
+//! Collective: true when a and b are the same rows on every rank. The same object on every rank
+//! needs one reduction; otherwise Map::isSameAs compares them (collective, so every rank calls it).
+bool sameRows(const Teuchos::RCP<const Map>& a, const Teuchos::RCP<const Map>& b) {
+  if (a.is_null() || b.is_null()) return false;
+  const int mine = a.get() == b.get() ? 1 : 0;
+  int all = 0;
+  Teuchos::reduceAll(*a->getComm(), Teuchos::REDUCE_MIN, mine, Teuchos::outArg(all));
+  return all == 1 || a->isSameAs(*b);
+}
+
+}  // namespace
+
 struct PressureSolver::Persistent {
   Teuchos::RCP<LinearProblem> problem;
   Teuchos::RCP<ConjugateGradient> conjugateGradient;
-  Teuchos::RCP<MueLu::TpetraOperator<Scalar, LocalOrdinal, GlobalOrdinal, Node>> preconditioner;
-  Teuchos::RCP<const Map> rowMap;  // of the matrix the preconditioner was built for
+  Teuchos::RCP<Preconditioner> preconditioner;
+  Teuchos::RCP<const Map> preconditionerRows;  // of the matrix the hierarchy was built for
+  Teuchos::RCP<RedistributedOperator> redistributed;  // the hierarchy on the last other rows, if any
+  int solvesSinceSetup = 0;
+  int iterationsAfterSetup = 0;
+  bool rebuildNext = false;  // the last solve needed too many iterations
 };
 
-PressureSolver::PressureSolver(const Teuchos::ParameterList& belos, const Teuchos::ParameterList& muelu)
-    : belos_(belos), muelu_(muelu), persistent_(std::make_unique<Persistent>()) {
+PressureSolver::PressureSolver(const Teuchos::ParameterList& belos, const Teuchos::ParameterList& muelu,
+                               const PreconditionerReuse& reuse)
+    : belos_(belos), muelu_(muelu), reuse_(reuse), persistent_(std::make_unique<Persistent>()) {
   normalizeSolverParameters(belos_, muelu_);
+  if (reuse_.rebuildInterval < 1) throw std::invalid_argument("PressureSolver: the rebuild interval must be at least 1");
+  if (!(reuse_.iterationGrowth >= 1.0))
+    throw std::invalid_argument("PressureSolver: the iteration growth that triggers a rebuild must be at least 1");
 }
 
 PressureSolver::~PressureSolver() = default;
 
 double PressureSolver::tolerance() const { return belos_.get<double>("Convergence Tolerance"); }
 
-SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<const Vector>& rhs,
-                                  const Teuchos::RCP<Vector>& x, const Teuchos::RCP<MultiVector>& coordinates) {
-  SolveReport report;
-  const double rhsNorm = rhs->norm2();
-  if (rhsNorm == 0.0) {  // A is SPD, so x = 0 is the solution; CG scaled by ||b|| would divide by 0
-    x->putScalar(0.0);
-    report.converged = true;
-    return report;
-  }
-
-  Teuchos::Time setupTimer("setup"), solveTimer("solve");
-  setupTimer.start();
-  auto& kept = *persistent_;
-  const auto nonConstMatrix = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
-  // Particles that change owner change the row map. The hierarchy is built anew for each matrix,
-  // with this step's coordinates on level 0 (the repartitioning reads them); when the row map
-  // changed, the Belos problem, which keeps vectors of the old map, is made anew as well.
-  // Map::isSameAs is collective.
-  //
+void PressureSolver::buildPreconditioner(const Teuchos::RCP<const CrsMatrix>& matrix,
+                                         const Teuchos::RCP<MultiVector>& coordinates) {
   // Anew, not MueLu::ReuseTpetraPreconditioner: in Trilinos 13.2 the reuse path re-checks its cached
   // level vectors with Map::isSameAs, a collective call made only on ranks whose cached vector of
   // that level exists. When repartitioning moves a coarse level to other ranks between two set-ups,
   // one rank enters the all-reduce and the other never does: the run hangs (seen on 2 ranks in the
   // flip-through flume at l0 = 4 mm, step 101, right after the first particle changed owner). A
-  // new hierarchy has no cached vectors, and the set-up work is the same ("reuse: type" none).
-  const bool sameRows = !kept.rowMap.is_null() && matrix->getRowMap()->isSameAs(*kept.rowMap);
-  kept.rowMap = matrix->getRowMap();
-  {
-    Teuchos::ParameterList mueluParameters = muelu_;
-    // On several ranks the fine level must not be the coarse level: a direct coarse solve of a level
-    // spread over ranks gives a wrong preconditioner and CG stalls (measured: residual 1.7 after 500
-    // iterations on a 200-unknown tank on 2 ranks). Below "coarse: max size" the hierarchy would be
-    // that single level, so the coarse size is lowered to force one aggregation level, whose
-    // coarse matrix repartitioning then moves to one rank.
-    const auto rows = static_cast<long long>(matrix->getGlobalNumRows());
-    const int maxCoarse = mueluParameters.get<int>("coarse: max size", 2000);
-    if (matrix->getComm()->getSize() > 1 && rows <= maxCoarse) {
-      mueluParameters.set("coarse: max size", static_cast<int>(std::max<long long>(1, rows / 8)));
-    }
-    mueluParameters.sublist("user data").set("Coordinates", coordinates);
-    const Teuchos::RCP<Operator> asOperator = nonConstMatrix;
-    kept.preconditioner = MueLu::CreateTpetraPreconditioner(asOperator, mueluParameters);
+  // new hierarchy has no cached vectors. Reuse here means applying a finished hierarchy again.
+  auto& kept = *persistent_;
+  Teuchos::ParameterList mueluParameters = muelu_;
+  // On several ranks the fine level must not be the coarse level: a direct coarse solve of a level
+  // spread over ranks gives a wrong preconditioner and CG stalls (measured: residual 1.7 after 500
+  // iterations on a 200-unknown tank on 2 ranks). Below "coarse: max size" the hierarchy would be
+  // that single level, so the coarse size is lowered to force one aggregation level, whose
+  // coarse matrix repartitioning then moves to one rank.
+  const auto rows = static_cast<long long>(matrix->getGlobalNumRows());
+  const int maxCoarse = mueluParameters.get<int>("coarse: max size", 2000);
+  if (matrix->getComm()->getSize() > 1 && rows <= maxCoarse) {
+    mueluParameters.set("coarse: max size", static_cast<int>(std::max<long long>(1, rows / 8)));
   }
-  setupTimer.stop();
+  mueluParameters.sublist("user data").set("Coordinates", coordinates);
+  const Teuchos::RCP<Operator> asOperator = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
+  kept.preconditioner = MueLu::CreateTpetraPreconditioner(asOperator, mueluParameters);
+  kept.preconditionerRows = matrix->getRowMap();
+  kept.redistributed = Teuchos::null;
+  kept.solvesSinceSetup = 0;
+  kept.rebuildNext = false;
+}
 
-  solveTimer.start();
-  const Teuchos::RCP<Operator> matrixOperator = nonConstMatrix;
+SolveReport PressureSolver::runConjugateGradient(const Teuchos::RCP<const CrsMatrix>& matrix,
+                                                 const Teuchos::RCP<const Vector>& rhs, const Teuchos::RCP<Vector>& x) {
+  SolveReport report;
+  auto& kept = *persistent_;
+  Teuchos::RCP<const Operator> preconditioner = kept.preconditioner;
+  if (!sameRows(matrix->getRowMap(), kept.preconditionerRows)) {
+    if (kept.redistributed.is_null() || !sameRows(matrix->getRowMap(), kept.redistributed->rows()))
+      kept.redistributed = Teuchos::rcp(new RedistributedOperator(kept.preconditioner, matrix->getRowMap()));
+    preconditioner = kept.redistributed;
+  }
+  const Teuchos::RCP<Operator> matrixOperator = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
   // Belos::LinearProblem keeps its residual vectors across setProblem() as long as the column count
-  // matches, whatever their map: a new row map needs a new problem.
-  if (kept.problem.is_null() || !sameRows) {
+  // matches, whatever their map: other rows need a new problem.
+  if (kept.problem.is_null() || !sameRows(matrix->getRowMap(), kept.problem->getRHS()->getMap())) {
     kept.problem = Teuchos::rcp(new LinearProblem(matrixOperator, x, rhs));
     if (kept.conjugateGradient.is_null()) {
       kept.conjugateGradient = Teuchos::rcp(new ConjugateGradient());
@@ -199,7 +250,7 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
     kept.problem->setLHS(x);
     kept.problem->setRHS(rhs);
   }
-  kept.problem->setRightPrec(kept.preconditioner);
+  kept.problem->setRightPrec(Teuchos::rcp_const_cast<Operator>(preconditioner));
   if (!kept.problem->setProblem()) throw std::runtime_error("PressureSolver: Belos rejected the linear problem");
   ConjugateGradient& solver = *kept.conjugateGradient;
   solver.setProblem(kept.problem);
@@ -214,15 +265,62 @@ SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, c
     const auto lastLine = message.rfind('\n');
     report.breakdown = lastLine == std::string::npos ? message : message.substr(lastLine + 1);
   }
+  report.iterations = solver.getNumIters();
+  report.converged = (result == Belos::Converged);
+  return report;
+}
+
+SolveReport PressureSolver::solve(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<const Vector>& rhs,
+                                  const Teuchos::RCP<Vector>& x, const Teuchos::RCP<MultiVector>& coordinates) {
+  SolveReport report;
+  const double rhsNorm = rhs->norm2();
+  if (rhsNorm == 0.0) {  // A is SPD, so x = 0 is the solution; CG scaled by ||b|| would divide by 0
+    x->putScalar(0.0);
+    report.converged = true;
+    return report;
+  }
+  auto& kept = *persistent_;
+  Teuchos::Time setupTimer("setup"), solveTimer("solve");
+  auto build = [&] {
+    setupTimer.start();
+    buildPreconditioner(matrix, coordinates);
+    setupTimer.stop();
+    ++report.setups;
+    report.preconditionerBuilt = true;
+  };
+  const bool fits = !kept.preconditioner.is_null() &&
+                    kept.preconditionerRows->getGlobalNumElements() == matrix->getRowMap()->getGlobalNumElements();
+  const bool reuse = fits && !kept.rebuildNext && kept.solvesSinceSetup < reuse_.rebuildInterval;
+  if (!reuse) build();
+
+  // A reused hierarchy that does not converge gets one more chance, built for this matrix, from the
+  // same starting guess.
+  Teuchos::RCP<Vector> start;
+  if (reuse) start = Teuchos::rcp(new Vector(*x, Teuchos::Copy));
+  solveTimer.start();
+  SolveReport cg = runConjugateGradient(matrix, rhs, x);
   solveTimer.stop();
+  if (reuse && !cg.converged) {
+    x->assign(*start);
+    build();
+    solveTimer.start();
+    report.iterations = cg.iterations;  // the failed attempt's work counts too
+    cg = runConjugateGradient(matrix, rhs, x);
+    solveTimer.stop();
+  }
+  report.iterations += cg.iterations;
+  report.converged = cg.converged;
+  report.breakdown = cg.breakdown;
+
+  ++kept.solvesSinceSetup;
+  if (report.preconditionerBuilt) kept.iterationsAfterSetup = cg.iterations;
+  else if (cg.iterations > reuse_.iterationGrowth * kept.iterationsAfterSetup + 1.0) kept.rebuildNext = true;
 
   // The true residual, not Belos's recurrence: this is the number the failure policy trusts.
   Vector residual(matrix->getRangeMap());
   matrix->apply(*x, residual);
   residual.update(1.0, *rhs, -1.0);
   report.relativeResidual = residual.norm2() / rhsNorm;
-  report.iterations = solver.getNumIters();
-  report.converged = (result == Belos::Converged);
   report.setupSeconds = setupTimer.totalElapsedTime();
   report.solveSeconds = solveTimer.totalElapsedTime();
   return report;

@@ -35,6 +35,8 @@ struct RunStatistics {
   double wallSeconds = 0.0;
   long long ppeIterationsTotal = 0;
   int ppeIterationsMax = 0;
+  long long preconditionerSetups = 0;  //!< MueLu hierarchies built
+  long long ppeNonzerosTotal = 0;      //!< global PPE matrix entries, summed over steps (for the mean)
   long long ppeFailures = 0;
   double worstRelativeResidual = 0.0;
   long long isolatedParticleSteps = 0;  //!< sum over steps of particles in isolated clusters

@@ -1,8 +1,11 @@
 //! \file PoissonMatrix.hpp
 //! The pressure Poisson equation as a Tpetra linear system (METHOD.md step 4).
 //!
-//! Unknowns are the fluid and wall particles. Rows are this rank's owned unknowns, numbered
-//! contiguously rank by rank in local particle order; the column map is the owned unknowns, then
+//! Unknowns are the fluid and wall particles. Rows are this rank's owned unknowns in local particle
+//! order; a particle's global row index is its global id minus the number of dummy particles with a
+//! smaller id (0..N-1 without gaps, and fixed for the whole run wherever the particle is owned: a
+//! preconditioner of an earlier step stays valid after migration). The row map object is kept
+//! while no particle changes owner. The column map is the owned unknowns, then
 //! every ghost unknown in local particle order, and its importer (built from the known ghost owners) is also
 //! what brings the solved pressure to the ghosts. Free-surface particles keep their row, as a
 //! Dirichlet row. Rows are the Laplacian model multiplied by -1, which makes the matrix symmetric
@@ -12,6 +15,7 @@
 //! A Dirichlet particle (p = 0) has the row c n0 p_i = 0 and no entry in other rows (its p_j = 0
 //! adds nothing to their right-hand side), so symmetry is kept.
 #pragma once
+#include <vector>
 
 #include "trimps/distribution/Halo.hpp"
 #include "trimps/neighbors/CellList.hpp"
@@ -69,6 +73,7 @@ class PoissonSystem {
   const IntView& unknownOfParticle() const { return unknownOfParticle_; }
 
  private:
+  void updateParticlesWithoutUnknown(const ParticleSet& particles);
   void numberUnknowns(const ParticleSet& particles, const Halo& halo);
   void markIsolatedClusters(const CellList& neighbors, const ParticleSet& particles, double radius,
                             AssemblyReport& report);
@@ -80,6 +85,8 @@ class PoissonSystem {
   IntView unknownOfParticle_;
   IntView particleOfUnknown_;  // per local row or column
   IntView dirichlet_;
+  std::vector<long long> withoutUnknown_;  // sorted global ids of the dummies, on every rank
+  std::vector<GlobalOrdinal> rowIds_;       // of rowMap_
   Teuchos::RCP<const Map> rowMap_, columnMap_;
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<CrsMatrix> matrix_;

@@ -18,7 +18,9 @@ struct SolveReport {
   bool converged = false;
   int iterations = 0;
   double relativeResidual = 0.0;  //!< ||b - A x|| / ||b||, recomputed after the solve (0 when b = 0)
-  double setupSeconds = 0.0;      //!< MueLu hierarchy construction
+  double setupSeconds = 0.0;      //!< MueLu hierarchy construction (0 when the hierarchy was reused)
+  bool preconditionerBuilt = false;  //!< the hierarchy was set up for this matrix (else an earlier one was reused)
+  int setups = 0;                 //!< hierarchies built in this call: 2 when a reused one failed and the solve was redone
   double solveSeconds = 0.0;      //!< Belos iterations
   std::string breakdown;          //!< Belos's message when CG broke down (then converged is false)
 };
@@ -56,18 +58,33 @@ void validateSolverParameters(const Teuchos::ParameterList& belos, const Teuchos
 //! "1" as an integer), so the lists can be handed to Belos and MueLu as they are.
 void normalizeSolverParameters(Teuchos::ParameterList& belos, Teuchos::ParameterList& muelu);
 
+//! When the MueLu hierarchy is built anew. Between set-ups CG is preconditioned by the hierarchy of
+//! an earlier step's matrix: still symmetric positive definite, so CG converges to the same
+//! tolerance, only in more iterations as the particles move away from where it was built.
+struct PreconditionerReuse {
+  //! Build anew when the hierarchy has served this many solves (1: a set-up for every solve, the
+  //! default for a solver made directly; a case file's default is 10, see CaseSchema).
+  int rebuildInterval = 1;
+  //! Build anew (for the next solve) when a solve needed more than this factor times the
+  //! iterations of the solve right after the last set-up (plus one, so that 2 -> 3 is no reason).
+  double iterationGrowth = 1.5;
+};
+
 class PressureSolver {
  public:
   //! belos and muelu are complete parameter lists (defaults already merged in).
-  PressureSolver(const Teuchos::ParameterList& belos, const Teuchos::ParameterList& muelu);
+  PressureSolver(const Teuchos::ParameterList& belos, const Teuchos::ParameterList& muelu,
+                 const PreconditionerReuse& reuse = PreconditionerReuse());
   ~PressureSolver();
 
-  //! Builds the MueLu hierarchy for matrix (coordinates, on its row map, help repartitioning) and
-  //! solves matrix x = rhs with CG from the x given. Collective over the matrix's communicator.
-  //! The Belos solver and the MueLu hierarchy object persist across calls: the hierarchy is set up
-  //! anew for every matrix (the sparsity changes each step), but the parameter interpretation and
-  //! the solver objects are not rebuilt. coordinates must be the same object every call (the
-  //! hierarchy keeps it), updated in place.
+  //! Solves matrix x = rhs with CG from the x given, preconditioned by a MueLu hierarchy that is
+  //! built for this matrix (coordinates, on its row map, help repartitioning) or reused from an
+  //! earlier call as PreconditionerReuse says. Collective over the matrix's communicator.
+  //! A reused hierarchy needs the same global row indices (the same number of rows; their owners
+  //! may differ, then vectors are moved to the hierarchy's rows and back around each application).
+  //! When CG does not converge with a reused hierarchy, a new one is built and the solve repeated
+  //! from the same x, so reuse never turns a solvable system into a failure. The Belos solver and
+  //! the parameter interpretation persist across calls. coordinates is read at set-up only.
   SolveReport solve(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<const Vector>& rhs,
                     const Teuchos::RCP<Vector>& x, const Teuchos::RCP<MultiVector>& coordinates);
 
@@ -77,7 +94,12 @@ class PressureSolver {
   struct Persistent;  // Belos and MueLu objects, kept out of this header (they compile slowly)
   Teuchos::ParameterList belos_;
   Teuchos::ParameterList muelu_;
+  PreconditionerReuse reuse_;
   std::unique_ptr<Persistent> persistent_;
+
+  void buildPreconditioner(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<MultiVector>& coordinates);
+  SolveReport runConjugateGradient(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<const Vector>& rhs,
+                                   const Teuchos::RCP<Vector>& x);
 };
 
 }  // namespace trimps
