@@ -67,3 +67,20 @@ if(TRIMPS_MPIEXEC AND TRIMPS_PYTHON3)
     COMMENT "strong scaling: trimps_benchmark --scaling ${TRIMPS_BENCHMARK_SCALING_ARGS} on 1 and 2 ranks"
     USES_TERMINAL VERBATIM)
 endif()
+
+# The performance issue's table: the dam break at l0 = 3.65, 2, 1 and 0.5 mm on 2 ranks, 0.1 s of
+# physics each (at most 1200 steps: the 0.5 mm run's fixed count, 0.05 s), with the hierarchy reused
+# (the defaults) and set up every step, plus the memory-bandwidth triad and a roofline estimate of
+# the PPE solve; Markdown tables on stdout, CSVs in <build>/test/benchmark/dam_break/. About 35 min.
+#   cmake --build <build> --target benchmark_dam_break
+if(TRIMPS_MPIEXEC AND TRIMPS_PYTHON3)
+  string(REPLACE ";" " " dam_break_launcher "${TRIMPS_MPIEXEC};${TRIMPS_MPIEXEC_FLAGS}")
+  add_custom_target(benchmark_dam_break
+    COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_table.py
+            --benchmark $<TARGET_FILE:trimps_benchmark> --mpiexec ${dam_break_launcher}
+            --numproc-flag=${MPIEXEC_NUMPROC_FLAG} --ranks 2 --output ${CMAKE_CURRENT_BINARY_DIR}/dam_break
+    DEPENDS trimps_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_table.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "dam-break benchmark: 2 ranks, l0 = 3.65, 2, 1, 0.5 mm, reused vs fresh MueLu set-up"
+    USES_TERMINAL VERBATIM)
+endif()

@@ -13,10 +13,13 @@ Checks (measured with MPS at dt = 0.5 ms on 1 and 2 ranks; at 1 ms in brackets):
     per cent, and the flume's damping (kappa ~ 0.5 /m, below) takes 10 % over that depth; a wrong
     transfer function (deep water: 33 % low; shallow water: +6 %, passes) or a paddle that loses
     stroke misses. Measured 0.896, 0.913 (0.84, 0.86).
-  - period: the dominant period two depths out (a cosine fitted with free frequency over three
-    steady periods) within 3 % of T: a train not at the paddle's period (a seiche of the flume,
-    4.3 s; a wrong paddle frequency) misses by far. Measured +1.5 %, +1.1 % (-0.3 %): the fit on
-    MPS's irregular train scatters by 1-2 %.
+  - period: the median over the gauges 2 to 5 depths out of each one's dominant period (a cosine
+    fitted with free frequency over two or three steady periods) within 3 % of T: a train not at the
+    paddle's period (a seiche of the flume, 4.3 s; a wrong paddle frequency) misses by far. One
+    gauge's fit on MPS's irregular train scatters by up to 4 % (a run with the solver's hierarchy
+    reused: 0.768-0.833 s over the seven gauges, median 0.804 s), so one gauge alone is no test of
+    the paddle's period. Measured two depths out: +1.5 %, +1.1 % (-0.3 %), +4.1 % (reused
+    hierarchy, 2 ranks); medians: +0.5 % (reused hierarchy, 2 ranks).
   - wavenumber: the slope of the first-harmonic phase over the gauges 2 to 5 depths out within 8 %
     of linear theory's k. Measured -1.4 %, -3.5 % (-2.5 %, -8.1 %); a deep-water k is 11 % off.
   - propagation: the mean H1 over the gauges 2 to 5 depths out at least 0.6 of H. This is a bound
@@ -60,9 +63,12 @@ def main():
         generated = near[0]["height"] / FLUME.height
         if abs(generated - 1.0) > GENERATION_TOLERANCE:
             failures.append(f"H1 one depth out is {generated:.3f} of theory, not within {GENERATION_TOLERANCE:.0%}")
-        period = far[0]["period"]
+        periods = sorted(g["period"] for g in far)
+        middle = len(periods) // 2
+        period = periods[middle] if len(periods) % 2 else 0.5 * (periods[middle - 1] + periods[middle])
+        print(f"median period over 2-5 depths: {period:.4f} s ({period / FLUME.period - 1.0:+.1%})")
         if abs(period / FLUME.period - 1.0) > PERIOD_TOLERANCE:
-            failures.append(f"gauge at {far[0]['x']} m: period {period:.4f} s, not within "
+            failures.append(f"median period over 2-5 depths {period:.4f} s, not within "
                             f"{PERIOD_TOLERANCE:.0%} of {FLUME.period} s")
         k = fit["wave_number"]
         print(f"exponential fit over 2-5 depths: H0 = {fit['paddle_height']:.5f} m ({fit['paddle_height'] / FLUME.height:.3f} "
