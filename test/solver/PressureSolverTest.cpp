@@ -341,6 +341,17 @@ ErrorAndBound errorAgainstDense(const DenseSystem& d, const std::vector<double>&
   return e;
 }
 
+//! The owned particles of l take their positions from cloud (by global id); ghosts are left as they are.
+void moveOwnedParticles(LocalScene& l, const Cloud& cloud) {
+  auto position = Kokkos::create_mirror_view(l.particles.position);
+  Kokkos::deep_copy(position, l.particles.position);
+  for (int i = 0; i < l.numOwned; ++i) {
+    position(i, 0) = cloud.x[l.ids[i]];
+    position(i, 1) = cloud.y[l.ids[i]];
+  }
+  Kokkos::deep_copy(l.particles.position, position);
+}
+
 //! One PressureSolver reused for a second, different system (the time-stepping pattern: same
 //! PoissonSystem, owned particles moved, ghosts refreshed through the halo, particles
 //! redistributed, matrix re-assembled, hierarchy set up again through the persistent objects)
@@ -373,13 +384,7 @@ TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
     if (carriesPressure(scene.cloud.kind[i])) scene.source[i] = s(rng);
   }
   {  // the owners move their particles; the ghosts follow through the halo
-    auto position = Kokkos::create_mirror_view(l.particles.position);
-    Kokkos::deep_copy(position, l.particles.position);
-    for (int i = 0; i < l.numOwned; ++i) {
-      position(i, 0) = scene.cloud.x[l.ids[i]];
-      position(i, 1) = scene.cloud.y[l.ids[i]];
-    }
-    Kokkos::deep_copy(l.particles.position, position);
+    moveOwnedParticles(l, scene.cloud);
     l.halo().refresh(l.particles.position);
     const auto moved = toHost(l.particles.position);
     for (int i = 0; i < l.particles.size(); ++i) {
@@ -485,15 +490,7 @@ TEST(PressureSolver, ReusedHierarchySolvesAfterMigration) {
       scene.cloud.y[i] += shift;
     }
   scene.source = otherSource(scene, 4242u);
-  {
-    auto position = Kokkos::create_mirror_view(l.particles.position);
-    Kokkos::deep_copy(position, l.particles.position);
-    for (int i = 0; i < l.numOwned; ++i) {
-      position(i, 0) = scene.cloud.x[l.ids[i]];
-      position(i, 1) = scene.cloud.y[l.ids[i]];
-    }
-    Kokkos::deep_copy(l.particles.position, position);
-  }
+  moveOwnedParticles(l, scene.cloud);
   const RedistributionReport redistribution = l.distributed->redistribute();
   if (worldComm()->getSize() > 1) EXPECT_GT(redistribution.migrated, 0) << "the move must change owners";
   l.particles = l.distributed->particles();

@@ -135,11 +135,10 @@ void CellList::build(const VectorView& position, double cellSize, int numQueries
 }
 
 void CellList::buildCandidates() {
-  // Count, scan, fill, as for the cells. Until the fill the candidate lists are empty, so the walks
-  // below go over the blocks (forEachInBlock).
+  // Count, scan, fill, as for the cells; the walks go over the 3x3 blocks (forEachInBlock), and
+  // forEachNeighbor uses the lists once hasCandidates_ is set at the end.
   const int numQueries = numQueries_;
   candidateOffset_ = IntView("trimps::CellList::candidateOffset", numQueries + 1);
-  candidate_ = IntView("trimps::CellList::candidate", 0);
   const IntView offset = candidateOffset_;
   const double cellSize2 = cellSize_ * cellSize_;
   const CellList self = *this;

@@ -90,12 +90,11 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
   // The rows stay the same object while no particle changes owner: the solver recognises its
   // preconditioner's rows without comparing them.
   const std::vector<GlobalOrdinal> rowIds(ids.begin(), ids.begin() + numRows_);
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   if (anyRank(*comm_, rowMap_.is_null() || rowIds != rowIds_)) {
-    const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
     rowMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(rowIds.data(), numRows_), 0, comm_));
     rowIds_ = rowIds;
   }
-  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   columnMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numColumns_), 0, comm_));
   importer_ = Teuchos::rcp(new Import(rowMap_, columnMap_, ghostOwners));
   numUnknowns_ = numUnknowns;
