@@ -3,9 +3,10 @@
 # L = 0.89 m, H/L = 0.022, Ursell 2 (linear); first-order stroke S = 1.50 cm. The flume is 3 m
 # long so that gauges 1 to 5 depths out see two to three periods of the full-height train before
 # the reflection from the far wall returns (group velocity 0.74 m/s); gauges every half depth from
-# 2 to 5 depths, for the fits along the flume. l0 = h/20, dt = T/1600: at dt = 1 ms (T/800) MPS's
-# waves read 0.84-0.86 of the height one depth out instead of 0.90-0.91, and its standing wave
-# oscillates 4.7 % fast instead of 2.0 % (README, "Known limitation").
+# 2 to 5 depths, for the fits along the flume, and at 0.75, 1 and 1.25 depths for the generated
+# height (one gauge alone scatters by 5 % between realisations). l0 = h/20, dt = T/1600: at
+# dt = 1 ms (T/800) MPS's waves read 0.84-0.86 of the height one depth out instead of 0.90-0.91,
+# and its standing wave oscillates 4.7 % fast instead of 2.0 % (README, "Known limitation").
 trimps:
   method: MPS
   particles: {spacing: 0.01}
@@ -16,7 +17,9 @@ trimps:
       water: {x min: 0.0, x max: 3.0, y min: 0.0, y max: 0.2}
   wavemaker: {enabled: true, height: 0.02, period: 0.8, depth: 0.2, ramp periods: 1.0}
   wave gauges:
+    g015: {x: 0.15}
     g020: {x: 0.2}
+    g025: {x: 0.25}
     g040: {x: 0.4}
     g050: {x: 0.5}
     g060: {x: 0.6}

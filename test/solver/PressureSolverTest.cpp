@@ -516,6 +516,37 @@ TEST(PressureSolver, ReusedHierarchySolvesAfterMigration) {
   EXPECT_LT(e.error, 1e-6 * e.exact);
 }
 
+//! Memory: between solves the solver holds no matrix but the one its hierarchy was built for, and
+//! the system lets go of last step's matrix when it assembles the next. Otherwise a step's peak
+//! holds three fine matrices (the caller's new one, the last one, the hierarchy's) instead of two,
+//! and a rebuild would hold two hierarchies. Counted by the matrices' reference counts: the test
+//! keeps one reference to each.
+TEST(PressureSolver, HoldsNoMatrixButTheOneItsHierarchyWasBuiltFor) {
+  const TankScene scene = makeTankScene();
+  const LocalScene l = distributeScene(scene, worldComm());
+  PreconditionerReuse reuse;
+  reuse.rebuildInterval = 2;  // built, reused, built
+  PressureSolver solver(defaultBelosParameters(), multilevelMueLuParameters(), reuse);
+  PoissonSystem system(worldComm());
+  auto assembleAndSolve = [&] {
+    system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
+    const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+    EXPECT_TRUE(r.converged);
+    return std::make_pair(Teuchos::RCP<const CrsMatrix>(system.matrix()), r.preconditionerBuilt);
+  };
+  const auto [first, firstBuilt] = assembleAndSolve();
+  ASSERT_TRUE(firstBuilt);
+  const auto [second, secondBuilt] = assembleAndSolve();
+  ASSERT_FALSE(secondBuilt);
+  EXPECT_GT(first.strong_count(), 1) << "the hierarchy applies the matrix it was built for";
+  EXPECT_EQ(second.strong_count(), 2) << "held by the test and the system only, not by the solver";
+  const auto [third, thirdBuilt] = assembleAndSolve();
+  ASSERT_TRUE(thirdBuilt);
+  EXPECT_EQ(first.strong_count(), 1) << "the old hierarchy is gone";
+  EXPECT_EQ(second.strong_count(), 1) << "the system let go of the last step's matrix";
+  EXPECT_GT(third.strong_count(), 2);
+}
+
 //! Reuse never turns a solvable system into a failure: with "Maximum Iterations" set to what a
 //! fresh hierarchy needs for a much changed system (particles moved by up to 0.3 l0), the stale
 //! hierarchy runs out of iterations, and the solver builds a new one and solves again from the same

@@ -4,15 +4,19 @@
 usage: check_flat_flume.py TRIMPS CASE.yaml WORK_DIR METHOD [MPIEXEC ARGS...]
 
 Runs examples/waves/flat_flume.yaml (h = 0.2 m, H = 2 cm, T = 0.8 s, l0 = h/20, dt = T/1600, 5 s)
-with METHOD and fits the first harmonic at the gauges 1 to 5 depths from the paddle, each over
+with METHOD and fits the first harmonic at the gauges 0.75 to 5 depths from the paddle, each over
 whole periods of its steady window (the full-height train, no reflection yet: waves.FlatFlume).
 Checks (measured with MPS at dt = 0.5 ms on 1 and 2 ranks; at 1 ms in brackets):
 
-  - generation: H1 one depth from the paddle is within 15 % of the target H the first-order stroke
-    was designed for. Basis: at one depth the paddle's evanescent modes still add or take a few
-    per cent, and the flume's damping (kappa ~ 0.5 /m, below) takes 10 % over that depth; a wrong
-    transfer function (deep water: 33 % low; shallow water: +6 %, passes) or a paddle that loses
-    stroke misses. Measured 0.896, 0.913 (0.84, 0.86).
+  - generation: the mean H1 over the three gauges 0.75, 1 and 1.25 depths from the paddle is
+    within 15 % of the target H the first-order stroke was designed for. Basis: the flume's damping
+    (kappa ~ 0.5 /m, below) takes 10 % over one depth; the paddle's first evanescent mode is 1.5 %
+    of the progressive wave at 0.75 depth and in quadrature with it (k1 h = 2.71), so it changes
+    the height by 0.01 %. A wrong transfer function (deep water: 33 % low; shallow water: +6 %,
+    passes) or a paddle that loses stroke misses. Three gauges, not one: the one gauge at one depth
+    read 0.896 and 0.913 (1 and 2 ranks), 0.878 with the hierarchy reused and 0.818 with MueLu's
+    drop tolerance 0.01: PPE solutions that agree to the 1e-8 tolerance give particle
+    realisations whose local wave heights differ by that much.
   - period: the median over the gauges 2 to 5 depths out of each one's dominant period (a cosine
     fitted with free frequency over two or three steady periods) within 3 % of T: a train not at the
     paddle's period (a seiche of the flume, 4.3 s; a wrong paddle frequency) misses by far. One
@@ -54,15 +58,17 @@ def main():
         print(f"gauge x = {g['x']:.2f} m ({g['x'] / FLUME.depth:.1f} depths): {g['start']:.2f}-{g['end']:.2f} s "
               f"({g['periods']} periods), mean level {g['mean']:.4f} m, H1 = {g['height']:.5f} m "
               f"({g['height'] / FLUME.height:.3f} of theory), period {g['period']:.4f} s")
-    near = [g for g in gauges if abs(g["x"] - FLUME.depth) < 1e-9]
+    near = [g for g in gauges if 0.75 * FLUME.depth - 1e-9 <= g["x"] <= 1.25 * FLUME.depth + 1e-9]
     far = FLUME.far_field(gauges)
-    if not near or len(far) < 3:
-        failures.append(f"the case needs a gauge one depth out and three or more 2 to 5 depths out "
+    if len(near) < 3 or len(far) < 3:
+        failures.append(f"the case needs three gauges 0.75 to 1.25 depths out and three or more 2 to 5 depths out "
                         f"with steady windows (found {len(near)} and {len(far)})")
     else:
-        generated = near[0]["height"] / FLUME.height
+        generated = sum(g["height"] for g in near) / len(near) / FLUME.height
+        print(f"mean H1 over 0.75-1.25 depths: {generated:.3f} of theory")
         if abs(generated - 1.0) > GENERATION_TOLERANCE:
-            failures.append(f"H1 one depth out is {generated:.3f} of theory, not within {GENERATION_TOLERANCE:.0%}")
+            failures.append(f"the mean H1 over 0.75-1.25 depths is {generated:.3f} of theory, not within "
+                            f"{GENERATION_TOLERANCE:.0%}")
         periods = sorted(g["period"] for g in far)
         middle = len(periods) // 2
         period = periods[middle] if len(periods) % 2 else 0.5 * (periods[middle - 1] + periods[middle])

@@ -290,8 +290,9 @@ SectionSpec buildSchema() {
   SectionSpec belos = section("Belos", "Belos CG parameters, passed through (defaults: Convergence Tolerance 1e-8, "
                              "Maximum Iterations 500, residual scaled by the norm of the right-hand side).",
                     false, SectionKind::FreeForm);
-  SectionSpec muelu = section("MueLu", "MueLu parameters, passed through (defaults: smoothed aggregation, symmetric "
-                             "Gauss-Seidel smoother, repartitioning onto one rank for the KLU2 coarse solve).",
+  SectionSpec muelu = section("MueLu", "MueLu parameters, passed through (defaults: smoothed aggregation with weak "
+                             "connections dropped, aggregation: drop tol 0.01; symmetric Gauss-Seidel smoother; "
+                             "repartitioning onto one rank for the KLU2 coarse solve).",
                     false, SectionKind::FreeForm);
   SectionSpec solver = section("solver", "The pressure solve: Belos CG preconditioned by MueLu.");
   solver.keys = {choice("failure policy", "abort",

@@ -51,6 +51,13 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
   if (halo.numOwned() != numOwned || halo.numGhosts() != particles.numGhosts())
     throw std::invalid_argument("PoissonSystem::assemble: the halo does not describe these particles");
   updateParticlesWithoutUnknown(particles);
+  // Last step's matrix and vectors go first: nobody needs them now (a hierarchy built on the matrix
+  // keeps its own reference), and the new ones need not sit next to them.
+  matrix_ = Teuchos::null;
+  importer_ = Teuchos::null;
+  columnMap_ = Teuchos::null;
+  rightHandSide_ = solution_ = Teuchos::null;
+  coordinates_ = Teuchos::null;
   // A particle's global index is its global id minus the particles without an unknown below it:
   // 0..N-1 over all ranks with no gaps (Amesos2's direct solves go wrong on gaps, see
   // PressureSolverTest), and the same for the whole run wherever the particle is owned, so that a

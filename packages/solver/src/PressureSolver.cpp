@@ -60,6 +60,10 @@ Teuchos::ParameterList defaultMueLuParameters() {
   smoother.set("relaxation: type", "Symmetric Gauss-Seidel");
   smoother.set("relaxation: sweeps", 1);
   p.set("smoother: params", smoother);
+  // Weak connections (the MPS weight r_e/r - 1 is small at the stencil's edge) left out of the
+  // aggregation graph give better aggregates: at l0 = 1 mm in the dam break, 11.1 instead of 14.5
+  // CG iterations and 11 % less set-up + solve time (README, "Smoothers and coarsening").
+  p.set("aggregation: drop tol", 0.01);
   p.set("coarse: type", "KLU2");
   p.set("coarse: max size", 500);
   p.set("repartition: enable", true);
@@ -174,7 +178,8 @@ bool sameRows(const Teuchos::RCP<const Map>& a, const Teuchos::RCP<const Map>& b
 }  // namespace
 
 struct PressureSolver::Persistent {
-  Teuchos::RCP<LinearProblem> problem;
+  Teuchos::RCP<LinearProblem> problem;  // holds no matrix or vector between solves
+  Teuchos::RCP<const Map> problemRows;   // of the vectors its residuals were made for
   Teuchos::RCP<ConjugateGradient> conjugateGradient;
   Teuchos::RCP<Preconditioner> preconditioner;
   Teuchos::RCP<const Map> preconditionerRows;  // of the matrix the hierarchy was built for
@@ -206,6 +211,11 @@ void PressureSolver::buildPreconditioner(const Teuchos::RCP<const CrsMatrix>& ma
   // flip-through flume at l0 = 4 mm, step 101, right after the first particle changed owner). A
   // new hierarchy has no cached vectors. Reuse here means applying a finished hierarchy again.
   auto& kept = *persistent_;
+  // The old hierarchy (and the matrix it holds) goes before the new one is built, so that the
+  // set-up's peak memory holds one hierarchy.
+  kept.preconditioner = Teuchos::null;
+  kept.preconditionerRows = Teuchos::null;
+  kept.redistributed = Teuchos::null;
   Teuchos::ParameterList mueluParameters = muelu_;
   // On several ranks the fine level must not be the coarse level: a direct coarse solve of a level
   // spread over ranks gives a wrong preconditioner and CG stalls (measured: residual 1.7 after 500
@@ -239,8 +249,9 @@ SolveReport PressureSolver::runConjugateGradient(const Teuchos::RCP<const CrsMat
   const Teuchos::RCP<Operator> matrixOperator = Teuchos::rcp_const_cast<CrsMatrix>(matrix);
   // Belos::LinearProblem keeps its residual vectors across setProblem() as long as the column count
   // matches, whatever their map: other rows need a new problem.
-  if (kept.problem.is_null() || !sameRows(matrix->getRowMap(), kept.problem->getRHS()->getMap())) {
+  if (kept.problem.is_null() || !sameRows(matrix->getRowMap(), kept.problemRows)) {
     kept.problem = Teuchos::rcp(new LinearProblem(matrixOperator, x, rhs));
+    kept.problemRows = matrix->getRowMap();
     if (kept.conjugateGradient.is_null()) {
       kept.conjugateGradient = Teuchos::rcp(new ConjugateGradient());
       kept.conjugateGradient->setParameters(Teuchos::rcp(new Teuchos::ParameterList(belos_)));
@@ -267,6 +278,12 @@ SolveReport PressureSolver::runConjugateGradient(const Teuchos::RCP<const CrsMat
   }
   report.iterations = solver.getNumIters();
   report.converged = (result == Belos::Converged);
+  // The caller's matrix and vectors are let go: a matrix kept here until the next solve would sit
+  // in memory next to the one the caller assembles for it (and the hierarchy's own).
+  kept.problem->setOperator(Teuchos::null);
+  kept.problem->setLHS(Teuchos::null);
+  kept.problem->setRHS(Teuchos::null);
+  kept.problem->setRightPrec(Teuchos::null);
   return report;
 }
 

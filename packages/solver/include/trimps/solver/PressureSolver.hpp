@@ -84,7 +84,9 @@ class PressureSolver {
   //! may differ, then vectors are moved to the hierarchy's rows and back around each application).
   //! When CG does not converge with a reused hierarchy, a new one is built and the solve repeated
   //! from the same x, so reuse never turns a solvable system into a failure. The Belos solver and
-  //! the parameter interpretation persist across calls. coordinates is read at set-up only.
+  //! the parameter interpretation persist across calls. coordinates is read at set-up only. After
+  //! the call the solver refers to none of the arguments, except to the matrix its hierarchy was
+  //! built for (the hierarchy smooths with it).
   SolveReport solve(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::RCP<const Vector>& rhs,
                     const Teuchos::RCP<Vector>& x, const Teuchos::RCP<MultiVector>& coordinates);
 
