@@ -16,7 +16,8 @@ Checks (measured with MPS at dt = 0.5 ms on 1 and 2 ranks; at 1 ms in brackets):
     passes) or a paddle that loses stroke misses. Three gauges, not one: the one gauge at one depth
     read 0.896 and 0.913 (1 and 2 ranks), 0.878 with the hierarchy reused and 0.818 with MueLu's
     drop tolerance 0.01: PPE solutions that agree to the 1e-8 tolerance give particle
-    realisations whose local wave heights differ by that much.
+    realisations whose local wave heights differ by that much. The three-gauge mean read 0.865
+    (drop tolerance 0.01) and 0.860 (none), 2 ranks.
   - period: the median over the gauges 2 to 5 depths out of each one's dominant period (a cosine
     fitted with free frequency over two or three steady periods) within 3 % of T: a train not at the
     paddle's period (a seiche of the flume, 4.3 s; a wrong paddle frequency) misses by far. One
