@@ -2,17 +2,21 @@
 # Runs the Buchner dam break (buchner.yaml) with MPS, CMPS, CMPS-HS and enhanced at the spacings
 # given (default H/40 and H/80), then plots P1 and P2 against the experiment and writes the table of
 # docs/dam_break.md (rise, plateau mean and noise, second peak, negative samples).
-# usage: examples/dam_break/wall_pressure_study.sh [BUILD_DIR] [OUTPUT_ROOT] [H/l0 ...]
+# usage: examples/dam_break/wall_pressure_study.sh [BUILD_DIR] [OUTPUT_ROOT] [H/l0 ...] [-- trimps options]
 #   H/l0 from 20, 40, 80, 160 (each needs the tank's 5.366 H on whole spacings: the case file's x max
 #   is replaced by the nearest length, listed below). Methods: TRIMPS_METHODS="enhanced CMPS-HS" to run
 #   fewer. Ranks: TRIMPS_RANKS=N. H/80 takes about 10 minutes a method on 2 ranks, H/160 about an hour.
+#   Options after -- go to every run, e.g. -- --set scheme/stabilizer=collision (docs/dam_break.md).
 # Writes OUTPUT_ROOT/H<N>/<method>/, OUTPUT_ROOT/wall_pressure.png and wall_pressure.csv.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
 root=${2:-output/dam_break/buchner}
 shift $(( $# > 2 ? 2 : $# ))
-resolutions=("$@")
+resolutions=()
+while [[ $# -gt 0 && $1 != "--" ]]; do resolutions+=("$1"); shift; done
+[[ "${1:-}" == "--" ]] && shift
+extra=("$@")
 [[ ${#resolutions[@]} -gt 0 ]] || resolutions=(40 80)
 methods=(${TRIMPS_METHODS:-MPS CMPS CMPS-HS enhanced})
 trimps=$build/src/trimps
@@ -34,7 +38,7 @@ for n in "${resolutions[@]}"; do
     "${launcher[@]}" "$trimps" "$here/buchner.yaml" --set "method=$method" --output "$root/H$n/$method" --quiet \
       --set "particles/spacing=$spacing" --set "geometry/tank/x max=$wall" \
       --set "pressure sensors/P1/x=$wall" --set "pressure sensors/P2/x=$wall" \
-      --set "pressure sensors/P1/radius=$spacing" --set "pressure sensors/P2/radius=$spacing"
+      --set "pressure sensors/P1/radius=$spacing" --set "pressure sensors/P2/radius=$spacing" "${extra[@]}"
     echo "$method, H/$n: $((SECONDS - start)) s wall"
     runs+=("$root/H$n/$method")
   done
