@@ -1,8 +1,10 @@
 # Installs TriMPS as a CMake package: find_package(TriMPS) gives the targets TriMPS::particles, TriMPS::distribution,
-# TriMPS::neighbors, TriMPS::operator, TriMPS::solver, TriMPS::io and TriMPS::driver.
+# TriMPS::neighbors, TriMPS::operator, TriMPS::solver, TriMPS::io, TriMPS::geometry, TriMPS::case,
+# TriMPS::measurement and TriMPS::driver.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS trimps_dependencies EXPORT TriMPSTargets)
+install(TARGETS trimps_tpl_kokkos trimps_tpl_tpetra trimps_tpl_solvers trimps_tpl_hdf5 trimps_dependencies
+  EXPORT TriMPSTargets)
 install(EXPORT TriMPSTargets
   NAMESPACE TriMPS::
   FILE TriMPSTargets.cmake

@@ -1,11 +1,20 @@
 # The TriMPS library, one target per layer. A layer links only the layers below it, and its
 # include directory is visible only to the layers above it, so a wrong-way include fails to build:
-#   driver -> solver -> operator -> neighbors -> particles,   operator -> distribution -> particles,
-#   driver -> io -> particles
+#   particles <- neighbors, distribution <- operator <- solver
+#   particles <- io;   particles <- geometry <- case (also <- solver, for the solver's defaults)
+#   case, distribution <- measurement;   solver, io, measurement, case <- driver
+# Each layer also names the third-party groups it may use (TPLS, cmake/TriMPSDependencies.cmake):
+# it links only those, and a build-time check fails when it includes a header of any other group
+# (every Trilinos header sits in one directory, so the include path alone cannot enforce this).
 
-# trimps_add_layer(<name> SOURCES <files...> DEPENDS <layers...>)
+# Header prefixes of each third-party group; Kokkos and Teuchos are every layer's.
+set(TRIMPS_GROUP_HEADERS_tpetra "Tpetra" "Zoltan2")
+set(TRIMPS_GROUP_HEADERS_solvers "Belos" "MueLu" "Ifpack2" "Amesos2" "Xpetra")
+set(TRIMPS_GROUP_HEADERS_hdf5 "hdf5" "H5" "png" "nlohmann")
+
+# trimps_add_layer(<name> SOURCES <files...> DEPENDS <layers...> TPLS <groups...>)
 function(trimps_add_layer name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;TPLS" ${ARGN})
   set(target trimps_${name})
   add_library(${target} ${ARG_SOURCES})
   add_library(TriMPS::${name} ALIAS ${target})
@@ -17,8 +26,42 @@ function(trimps_add_layer name)
   foreach(dep IN LISTS ARG_DEPENDS)
     list(APPEND deps trimps_${dep})
   endforeach()
-  target_link_libraries(${target} PUBLIC ${deps} trimps_dependencies)
+  set(tpls trimps_tpl_kokkos)
+  foreach(group IN LISTS ARG_TPLS)
+    list(APPEND tpls trimps_tpl_${group})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${deps} ${tpls})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+
+  # The include check: the headers of every group this layer does not name are forbidden here.
+  set(forbidden)
+  foreach(group tpetra solvers hdf5)
+    set(allowed FALSE)
+    if(group IN_LIST ARG_TPLS OR (group STREQUAL "tpetra" AND "solvers" IN_LIST ARG_TPLS))
+      set(allowed TRUE)
+    endif()
+    if(NOT allowed)
+      list(APPEND forbidden ${TRIMPS_GROUP_HEADERS_${group}})
+    endif()
+  endforeach()
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/*.hpp
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.hpp)
+  set(files)
+  foreach(f IN LISTS ARG_SOURCES headers)
+    get_filename_component(f "${f}" ABSOLUTE)
+    list(APPEND files "${f}")
+  endforeach()
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${name}_includes.stamp)
+  string(REPLACE ";" "\\;" forbiddenArg "${forbidden}")
+  string(REPLACE ";" "\\;" filesArg "${files}")
+  add_custom_command(OUTPUT ${stamp}
+    COMMAND ${CMAKE_COMMAND} -DLAYER=${name} "-DFORBIDDEN=${forbiddenArg}" "-DFILES=${filesArg}" -DSTAMP=${stamp}
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake
+    COMMENT "Checking the includes of layer ${name}")
+  add_custom_target(${target}_include_check DEPENDS ${stamp})
+  add_dependencies(${target} ${target}_include_check)
+
   install(TARGETS ${target} EXPORT TriMPSTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -26,29 +69,42 @@ function(trimps_add_layer name)
 endfunction()
 
 trimps_add_layer(particles
-  SOURCES particles/src/ParticleSet.cpp particles/src/LatticeConstants.cpp
-  DEPENDS)
+  SOURCES particles/src/ParticleSet.cpp particles/src/LatticeConstants.cpp)
 trimps_add_layer(distribution
   SOURCES distribution/src/Collective.cpp distribution/src/Decomposition.cpp distribution/src/Halo.cpp
           distribution/src/DistributedParticles.cpp
-  DEPENDS particles)
+  DEPENDS particles
+  TPLS tpetra)
 trimps_add_layer(neighbors
   SOURCES neighbors/src/CellList.cpp
   DEPENDS particles)
 trimps_add_layer(operator
-  SOURCES operator/src/MpsParameters.cpp operator/src/NumberDensity.cpp operator/src/FreeSurface.cpp operator/src/Laplacian.cpp
-          operator/src/ExplicitUpdate.cpp operator/src/Collision.cpp
-          operator/src/PressureGradient.cpp operator/src/PoissonSource.cpp
-          operator/src/PoissonMatrix.cpp operator/src/GradientCorrection.cpp operator/src/DynamicStabilization.cpp
-          operator/src/ParticleShifting.cpp
-  DEPENDS neighbors distribution)
+  SOURCES operator/src/MpsParameters.cpp operator/src/NumberDensity.cpp operator/src/FreeSurface.cpp
+          operator/src/Laplacian.cpp operator/src/ExplicitUpdate.cpp operator/src/Collision.cpp
+          operator/src/PressureGradient.cpp operator/src/PoissonSource.cpp operator/src/PoissonMatrix.cpp
+          operator/src/GradientCorrection.cpp operator/src/DynamicStabilization.cpp operator/src/ParticleShifting.cpp
+  DEPENDS neighbors distribution
+  TPLS tpetra)
 trimps_add_layer(solver
   SOURCES solver/src/PressureSolver.cpp
-  DEPENDS operator)
+  DEPENDS operator
+  TPLS solvers)
 trimps_add_layer(io
   SOURCES io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
+          io/src/PreviewImage.cpp
+  DEPENDS particles
+  TPLS hdf5)
+target_link_libraries(trimps_io PRIVATE PNG::PNG)
+target_link_libraries(trimps_io PUBLIC nlohmann_json::nlohmann_json)
+trimps_add_layer(geometry
+  SOURCES geometry/src/Geometry.cpp
   DEPENDS particles)
+trimps_add_layer(case
+  SOURCES case/src/CaseSchema.cpp case/src/CaseDescription.cpp case/src/SensorLayout.cpp case/src/Wavemaker.cpp
+  DEPENDS geometry solver)
+trimps_add_layer(measurement
+  SOURCES measurement/src/Probes.cpp measurement/src/Sensors.cpp
+  DEPENDS case distribution)
 trimps_add_layer(driver
-  SOURCES driver/src/CaseSchema.cpp driver/src/CaseSetup.cpp driver/src/Geometry.cpp driver/src/Probes.cpp
-          driver/src/Sensors.cpp driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/Wavemaker.cpp
-  DEPENDS solver io)
+  SOURCES driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp
+  DEPENDS case measurement solver io)

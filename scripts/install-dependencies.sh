@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git
   trilinos-all-dev libptscotch-dev libscotch-dev libhdf5-openmpi-dev
-  openmpi-bin libgtest-dev
+  openmpi-bin libgtest-dev libpng-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy
 )
 # ParaView (pvpython) is optional: the output test uses it as a real client when present.

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/CaseSchema.hpp"
+#include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {

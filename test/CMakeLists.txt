@@ -1,5 +1,5 @@
 # The CTest suite. test/ mirrors packages/: one folder per layer, plus the end-to-end checks of the
-# program and the examples. Labels: unit, validation, cli, io, mpi.
+# program and the examples. Labels: unit, validation, cli, io, mpi, install, docs.
 find_package(GTest REQUIRED)
 
 # A GoogleTest executable whose main initialises MPI and Kokkos (test/common/TestMain.cpp).
@@ -49,6 +49,14 @@ foreach(dir particles distribution neighbors operator solver io driver dam_break
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The documentation's relative links and images (README.md, docs/*.md, examples/*/README.md) point to
+# files and headings that exist. A second; needs no build.
+if(TRIMPS_PYTHON3)
+  add_test(NAME docs_links
+    COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_links PROPERTIES LABELS "docs" TIMEOUT 60)
+endif()
 
 if(TRIMPS_ENABLE_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/CMakeLists.txt)
   add_subdirectory(benchmark)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Merges the per-run deviation files that plot_front.py --stats writes into one table of the
 surge front's deviation from Martin & Moyce (1952) by spacing and method, printed as Markdown
-(for the README) and written as CSV.
+(for docs/validation.md) and written as CSV.
 
 usage: deviation_table.py STATS.csv [STATS.csv ...] --csv OUT.csv
 Rows are sorted by method (MPS, CMPS, CMPS-HS) and then from the coarsest spacing to the finest, so

@@ -3,8 +3,8 @@
 and P2: p/(rho g H) against t sqrt(g/H), the measured curves drawn behind, and a table of what a
 coastal engineer reads off such a record.
 
-Each run's sensor column (default '<P> average', the transducer-like reading; see README.md,
-"Pressure sensors") is resampled to 1 ms by linear interpolation (the runs write a row every
+Each run's sensor column (default '<P> average', the transducer-like reading; see docs/sensors.md,
+"Wall pressure sensors") is resampled to 1 ms by linear interpolation (the runs write a row every
 millisecond, at the step that reaches it), then, in dimensionless time t~ = t sqrt(g/H):
 - rise: the first sample at or above 0.1 (five times the experiment's noise before the surge
   arrives); for the experiment's P1 this rule gives 2.48;

@@ -22,7 +22,7 @@ trimps:
     # t = 7.34-7.37 s with MPS, CMPS and CMPS-HS and at 7.24 s with enhanced, whose waves keep their
     # height and speed (l0 = 4 mm); the window holds t~ = -500..2000 around each. Its step,
     # l0 / 16 s/m, is the smallest standard MPS stands: at l0 = 8 mm, 2.5e-4 s splashes and 1e-4 s
-    # scatters its fluid (README.md, "The impact window").
+    # scatters its fluid (examples/flip_through/README.md, "The impact window").
     fine window: {enabled: true, start: 7.15, end: 7.45, dt: 2.5e-4, probe interval: 0.0, snapshot interval: 0.002}
   geometry:
     tank: {x max: 2.248, height: 0.352}

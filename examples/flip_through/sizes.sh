@@ -1,6 +1,7 @@
 # The two sizes of the flip-through case, as trimps options on top of flip_through.yaml; sourced by
 # run_all.sh and by the CI check (test/flip_through). The windows hold t~ = -500..2000 around the
-# third wave's impact at the wall for every method (pilot runs; README.md, "The impact window").
+# third wave's impact at the wall for every method (pilot runs; examples/flip_through/README.md,
+# "The impact window").
 # full: the CMPS-HS paper's l0 = 4 mm, the case file as it is.
 full_options=()
 full_window=(7.15 7.45)

@@ -6,7 +6,8 @@
 # 2 to 5 depths, for the fits along the flume, and at 0.75, 1 and 1.25 depths for the generated
 # height (one gauge alone scatters by 5 % between realisations). l0 = h/20, dt = T/1600: at
 # dt = 1 ms (T/800) MPS's waves read 0.84-0.86 of the height one depth out instead of 0.90-0.91,
-# and its standing wave oscillates 4.7 % fast instead of 2.0 % (README, "Known limitation").
+# and its standing wave oscillates 4.7 % fast instead of 2.0 % (docs/waves.md, "MPS, CMPS and
+# CMPS-HS in the H = 2 cm flume and the a = 1 cm tank").
 trimps:
   method: MPS
   particles: {spacing: 0.01}

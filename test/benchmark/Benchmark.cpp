@@ -51,8 +51,8 @@
 #include <unistd.h>
 #include <vector>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/CaseSchema.hpp"
+#include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {

@@ -68,7 +68,7 @@ if(TRIMPS_MPIEXEC AND TRIMPS_PYTHON3)
     USES_TERMINAL VERBATIM)
 endif()
 
-# The performance table of the README: the dam break at l0 = 3.65, 2, 1 and 0.5 mm on 2 ranks, 0.1 s of
+# The performance tables of docs/performance.md: the dam break at l0 = 3.65, 2, 1 and 0.5 mm on 2 ranks, 0.1 s of
 # physics each (at most 1200 steps: the 0.5 mm run's fixed count, 0.05 s), with the hierarchy reused
 # (the defaults) and set up every step, plus the memory-bandwidth triad and a roofline estimate of
 # the PPE solve; Markdown tables on stdout, CSVs in <build>/test/benchmark/dam_break/. About 35 min.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The README's dam-break benchmark in one command: runs trimps_benchmark on N ranks
+"""The dam-break benchmark of docs/performance.md in one command: runs trimps_benchmark on N ranks
 (default 2) at l0 = 3.65, 2, 1 and 0.5 mm, each for 0.1 s of physics (at most --max-steps steps,
 default 1200: the finest spacing's fixed step count, 0.05 s), once with the case defaults (the MueLu hierarchy reused,
 rebuilt every 10 steps or on iteration growth) and once with a fresh set-up every step, plus the

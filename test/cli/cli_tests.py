@@ -673,7 +673,7 @@ def fine_window_run(ctx):
 def landing_on_the_end(ctx):
     # The end 10.1 steps away: the last 1.1 steps are split into two of 0.55 dt, not a full step and
     # a tenth of one (the MPS source scales with 1/dt^2: a tenth of the step is a hundred-fold
-    # pressure; README.md, "Pressure sensors").
+    # pressure; docs/dam_break.md, "What was wrong, and what changed").
     case = with_value("time/end", 10.1 * DT)
     result = ctx.trimps([ctx.write_case(case), "--output", "run", "--quiet"])
     check(result.returncode == 0, f"exit code {result.returncode}, expected 0")

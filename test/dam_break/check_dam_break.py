@@ -20,7 +20,7 @@ the test fail), and checks, printing every measured value against its limit:
    the front falls back by that gap (see test/dam_break/CMakeLists.txt for the measured case).
 
 Basis (measured with examples/dam_break/resolution_study.sh, MPS, CMPS and CMPS-HS at l0 = a/10,
-a/20, a/40; the table is in the README, "Dam break"):
+a/20, a/40; the table is in docs/validation.md, "Dam break (Martin & Moyce 1952)"):
 - Every computed front runs ahead of Martin & Moyce's from T = 0.84 on. At the first point
   (T = 0.41, the front has moved 0.1a) the runs are at -4.3 % to +0.6 %; the lead is largest at
   T = 1.19 (+14.2 % to +20.3 %) and falls to +3.7 % to +10.4 % at T = 2.98. Delaying each run's

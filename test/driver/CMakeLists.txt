@@ -53,7 +53,7 @@ endforeach()
 # 0.1 s 4.4e-9 and 9.0e-10 m. After the impact the enhanced method's discrete switches (the surface
 # test's thresholds, the space potential's, the corrective matrix's fallback) turn the solver's
 # 1e-8 differences into 2e-5 m by 0.15 s, where the paper's three methods reach 3e-7 m by 0.2 s: the same
-# answer within the physics' sensitivity, not within the solver tolerance (README, Parallel runs).
+# answer within the physics' sensitivity, not within the solver tolerance (docs/parallel.md).
 foreach(ranks 2 3)
   add_test(NAME compare_ranks_tank_enhanced_np${ranks}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:trimps>
@@ -67,8 +67,9 @@ foreach(ranks 2 3)
                        LABELS "mpi;validation" PROCESSORS ${ranks} TIMEOUT 600)
 endforeach()
 
-# The README's case-file reference is generated from the schema: keep them equal.
-add_test(NAME readme_case_reference
+# The case-file reference (docs/case-reference.md) is generated from the schema: keep them equal
+# (check_readme_reference.py ... --update regenerates it).
+add_test(NAME case_reference_matches_schema
   COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_reference.py $<TARGET_FILE:trimps>
-          ${PROJECT_SOURCE_DIR}/README.md)
-set_tests_properties(readme_case_reference PROPERTIES LABELS "cli")
+          ${PROJECT_SOURCE_DIR}/docs/case-reference.md)
+set_tests_properties(case_reference_matches_schema PROPERTIES LABELS "cli")

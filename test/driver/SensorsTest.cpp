@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/CaseSchema.hpp"
-#include "trimps/driver/CaseSetup.hpp"
-#include "trimps/driver/Sensors.hpp"
+#include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
+#include "trimps/case/CaseDescription.hpp"
+#include "trimps/measurement/Sensors.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {
@@ -89,7 +89,7 @@ const Series& runOnce(const std::string& method) {
 }
 
 // CMPS-HS, the CMPS-HS paper's method. Tolerance 5 %: its bottom pressure on the 4 mm tank sits 4.8 % above
-// theory after 2 s (the HS source drifts, README), and the wall particles read it on the boundary
+// theory after 2 s (the HS source drifts, docs/validation.md), and the wall particles read it on the boundary
 // (measured here: +0.6, +1.3 and +1.3 % for the averages, +0.4 % for the force).
 TEST(Sensors, AveragedWallPressureReadsHydrostaticsAtSeveralDepths) {
   const Series& s = runOnce("CMPS-HS");
@@ -123,7 +123,7 @@ TEST(Sensors, AveragedSensorFluctuatesLessThanTheRawParticle) {
 }
 
 // The gauge sees the still surface (the top of the highest particle, H); the front of water that fills
-// the tank is the right wall's face. CMPS-HS lets the column settle by up to 2 % of H (README).
+// the tank is the right wall's face. CMPS-HS lets the column settle by up to 2 % of H (docs/validation.md).
 TEST(Sensors, GaugeAndFrontOfStillWater) {
   const Series& s = runOnce("CMPS-HS");
   EXPECT_NEAR(s.mean("middle"), depth, 0.02 * depth);
@@ -186,7 +186,7 @@ struct HandSetSensors {
     validated = trimps::validateCase(c, "test");
     particles = trimps::buildInitialParticles(validated);
     host = trimps::copyToHost(particles);
-    sensors = std::make_unique<trimps::Sensors>(validated, host, "test");
+    sensors = std::make_unique<trimps::Sensors>(trimps::describeCase(c, "test").sensors);
   }
   // p(x, y) on each kind; returns {raw, average}
   template <class Field>

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "trimps/driver/Simulation.hpp"
-#include "trimps/driver/Wavemaker.hpp"
+#include "trimps/case/Wavemaker.hpp"
 
 namespace {
 

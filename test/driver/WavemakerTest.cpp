@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "trimps/driver/Wavemaker.hpp"
+#include "trimps/case/Wavemaker.hpp"
 
 namespace {
 

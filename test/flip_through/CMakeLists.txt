@@ -10,7 +10,7 @@ add_test(NAME flip_through_coarse_np2
 set_tests_properties(flip_through_coarse_np2 PROPERTIES LABELS "mpi;validation" PROCESSORS 2 TIMEOUT 1200)
 
 # Regression: with MueLu's preconditioner reuse, this case (MPS) hung on 2 ranks at step 101, right after
-# the first particle changed owner (README, "The pressure solver"). 120 steps of the full-size flume
+# the first particle changed owner (docs/parallel.md, "The pressure solver"). 120 steps of the full-size flume
 # take about 15 s; a hang runs into the timeout.
 add_test(NAME flip_through_first_migration_np2
   COMMAND ${TRIMPS_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} 2 ${TRIMPS_MPIEXEC_FLAGS} $<TARGET_FILE:trimps>

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/CaseSchema.hpp"
-#include "trimps/driver/CaseSetup.hpp"
-#include "trimps/driver/Geometry.hpp"
-#include "trimps/driver/Sensors.hpp"
+#include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
+#include "trimps/case/CaseDescription.hpp"
+#include "trimps/geometry/Geometry.hpp"
+#include "trimps/measurement/Sensors.hpp"
 #include "trimps/particles/LatticeConstants.hpp"
 
 namespace {
@@ -321,7 +321,7 @@ TEST(Geometry, FacesOfSlopesAndObstacles) {
   c.sublist("geometry").sublist("fluid polygons").sublist("water").set(
       "points", list({0.0, 0.0, 0.6, 0.0, 0.6, 0.1, 0.0, 0.1}));
   const auto validated = trimps::validateCase(c, "test.yaml");
-  const auto faces = trimps::wallFaces(validated);
+  const auto faces = trimps::wallFaces(trimps::readCaseGeometry(validated));
   ASSERT_EQ(faces.size(), 3u + 1u + 3u);
   EXPECT_EQ(faces[0].name, "left");
   EXPECT_EQ(faces[3].name, "slope segment 0");
@@ -334,7 +334,7 @@ TEST(Geometry, FacesOfSlopesAndObstacles) {
   c.sublist("pressure sensors").sublist("p").set("x", 0.35).set("y", 0.25).set("radius", 0.03);
   const auto v2 = trimps::validateCase(c, "test.yaml");
   const auto host = trimps::copyToHost(trimps::buildInitialParticles(v2));
-  trimps::Sensors sensors(v2, host, "test.yaml");
+  trimps::Sensors sensors(trimps::describeCase(c, "test.yaml").sensors);
   EXPECT_EQ(sensors.pressureSensors().at(0).face, "slope segment 0");
 }
 
@@ -351,7 +351,7 @@ TEST(Geometry, ForceSensorOnASlopeCoversItsSurfaceLayer) {
         "y1", rise * (x1 - 0.1));
     const auto validated = trimps::validateCase(c, "test.yaml");
     const auto host = trimps::copyToHost(trimps::buildInitialParticles(validated));
-    trimps::Sensors sensors(validated, host, "test.yaml");
+    trimps::Sensors sensors(trimps::describeCase(c, "test.yaml").sensors);
     const auto& f = sensors.forceSensors().at(0);
     const double length = std::hypot(x1 - x0, rise * (x1 - x0));
     EXPECT_EQ(f.face, "slope segment 0");

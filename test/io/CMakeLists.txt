@@ -1,16 +1,28 @@
 # Tests of the io layer: round trips through the writers' own formats (test_io), the collective
-# snapshot writer on 3 ranks (test_io_mpi_np3), and checks that independent readers (ParaView,
+# snapshot writer on 3 ranks (test_io_mpi_np3), the preview picture on 1 and 3 ranks
+# (test_io_preview, test_io_preview_np3), and checks that independent readers (ParaView,
 # Python's json) accept the files a sample program writes.
 
+# The PNG tests read the pictures back with libpng (PngFileReader.hpp).
 trimps_add_gtest(test_io
-  SOURCES SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp
-  LIBS trimps_io
+  SOURCES SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp PngWriterTest.cpp
+  LIBS trimps_io PNG::PNG
   LABELS io)
 # Warnings on this folder's sources only: the shared TestMain.cpp includes OpenMPI's C++ bindings,
 # which warn under -Wextra.
-set_source_files_properties(SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp
-                            SnapshotWriterMpiTest.cpp
+set_source_files_properties(SnapshotWriterTest.cpp ProbeWriterTest.cpp SummaryWriterTest.cpp PngWriterTest.cpp
+                            SnapshotWriterMpiTest.cpp PreviewImageTest.cpp
                             PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+
+# The preview picture of particles dealt out over the ranks; the pictures stay under the build tree.
+trimps_add_gtest(test_io_preview
+  SOURCES PreviewImageTest.cpp
+  LIBS trimps_io PNG::PNG
+  RANKS 1 3
+  LABELS io
+  TIMEOUT 120)
+target_compile_definitions(test_io_preview PRIVATE
+  TRIMPS_IO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/preview_output")
 
 # Collective writes of blocks split across 3 ranks against one rank's write of everything, and the
 # errors every rank must throw alike. A bug there shows as a hang, hence the short timeout. The

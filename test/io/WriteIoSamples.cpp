@@ -56,71 +56,61 @@ trimps::HostParticles makeSample(int snapshot) {
 void writeSnapshotSample(const std::string& runDirectory) {
   // One process: the program's whole communicator is this rank, which writes every particle.
   trimps::SnapshotWriter writer(runDirectory, Teuchos::DefaultComm<int>::getComm());
-  trimps::JsonValue snapshots = trimps::JsonValue::array();
+  trimps::Json snapshots = trimps::Json::array();
   for (int s = 0; s < static_cast<int>(sampleTimes.size()); ++s) {
     writer.write(makeSample(s), sampleTimes[s]);
     // Listed in increasing id, the row order the snapshot files must have.
-    trimps::JsonValue ids = trimps::JsonValue::array(), pressure = trimps::JsonValue::array(),
-                      points = trimps::JsonValue::array(), velocity = trimps::JsonValue::array();
+    trimps::Json ids = trimps::Json::array(), pressure = trimps::Json::array(), points = trimps::Json::array(),
+                 velocity = trimps::Json::array();
     for (long long id = 100; id < 100 + sampleParticleCount; ++id) {
-      ids.push(id);
-      pressure.push(samplePressure(id, s));
-      points.push(trimps::JsonValue::array().push(sampleX(id, s)).push(sampleY(id)));
-      velocity.push(trimps::JsonValue::array().push(sampleVelocityX(s)).push(sampleVelocityY(id)));
+      ids.push_back(id);
+      pressure.push_back(samplePressure(id, s));
+      points.push_back(trimps::Json::array({sampleX(id, s), sampleY(id)}));
+      velocity.push_back(trimps::Json::array({sampleVelocityX(s), sampleVelocityY(id)}));
     }
-    snapshots.push(trimps::JsonValue::object()
-                       .set("time", sampleTimes[s])
-                       .set("id", std::move(ids))
-                       .set("pressure", std::move(pressure))
-                       .set("points", std::move(points))
-                       .set("velocity", std::move(velocity)));
+    trimps::Json snapshot = trimps::Json::object();
+    snapshot["time"] = sampleTimes[s];
+    snapshot["id"] = std::move(ids);
+    snapshot["pressure"] = std::move(pressure);
+    snapshot["points"] = std::move(points);
+    snapshot["velocity"] = std::move(velocity);
+    snapshots.push_back(std::move(snapshot));
   }
-  trimps::writeJsonFile((std::filesystem::path(runDirectory) / "expected.json").string(),
-                        trimps::JsonValue::object()
-                            .set("particle_count", sampleParticleCount)
-                            .set("point_arrays", trimps::JsonValue::array()
-                                                     .push("pressure")
-                                                     .push("velocity")
-                                                     .push("number_density")
-                                                     .push("kind")
-                                                     .push("free_surface")
-                                                     .push("id"))
-                            .set("snapshots", std::move(snapshots)));
+  trimps::Json expected = trimps::Json::object();
+  expected["particle_count"] = sampleParticleCount;
+  expected["point_arrays"] =
+      trimps::Json::array({"pressure", "velocity", "number_density", "kind", "free_surface", "id"});
+  expected["snapshots"] = std::move(snapshots);
+  trimps::writeJsonFile((std::filesystem::path(runDirectory) / "expected.json").string(), expected);
 }
 
 void writeJsonSample(const std::string& path) {
   std::string controls;
   for (char c = 1; c < 0x20; ++c) controls.push_back(c);
-  trimps::writeJsonFile(
-      path,
-      trimps::JsonValue::object()
-          .set("quote \"and\" backslash \\", "tab\tnewline\nreturn\r/slash")
-          .set("controls", controls)
-          .set("utf8", "\xc3\xa9\xe2\x82\xac")
-          .set("numbers", trimps::JsonValue::array()
-                              .push(0.1)
-                              .push(0.5)
-                              .push(2.0)
-                              .push(-0.0)
-                              .push(1e-310)
-                              .push(1.7976931348623157e308)
-                              .push(1.0 / 3.0))
-          .set("non_finite", trimps::JsonValue::array()
-                                 .push(std::numeric_limits<double>::infinity())
-                                 .push(-std::numeric_limits<double>::infinity())
-                                 .push(std::numeric_limits<double>::quiet_NaN()))
-          .set("integers", trimps::JsonValue::array()
-                               .push(0)
-                               .push(-7)
-                               .push(std::numeric_limits<long long>::max())
-                               .push(std::numeric_limits<long long>::min())
-                               .push(std::size_t{42}))
-          .set("flags", trimps::JsonValue::array().push(true).push(false).push(trimps::JsonValue()))
-          .set("nested",
-               trimps::JsonValue::object()
-                   .set("empty_object", trimps::JsonValue::object())
-                   .set("empty_array", trimps::JsonValue::array())
-                   .set("deep", trimps::JsonValue::array().push(trimps::JsonValue::object().set("x", 1)))));
+  trimps::Json document = trimps::Json::object();
+  document["quote \"and\" backslash \\"] = "tab\tnewline\nreturn\r/slash";
+  document["controls"] = controls;
+  document["utf8"] = "\xc3\xa9\xe2\x82\xac";
+  document["numbers"] = trimps::Json::array({0.1, 0.5, 2.0, -0.0, 1e-310, 1.7976931348623157e308, 1.0 / 3.0});
+  document["non_finite"] =
+      trimps::Json::array({std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()});
+  trimps::Json integers = trimps::Json::array();
+  integers.push_back(0);
+  integers.push_back(-7);
+  integers.push_back(std::numeric_limits<long long>::max());
+  integers.push_back(std::numeric_limits<long long>::min());
+  integers.push_back(std::size_t{42});
+  document["integers"] = std::move(integers);
+  document["flags"] = trimps::Json::array({true, false, nullptr});
+  trimps::Json nested = trimps::Json::object();
+  nested["empty_object"] = trimps::Json::object();
+  nested["empty_array"] = trimps::Json::array();
+  trimps::Json deep = trimps::Json::object();
+  deep["x"] = 1;
+  nested["deep"] = trimps::Json::array({deep});
+  document["nested"] = std::move(nested);
+  trimps::writeJsonFile(path, document);
 }
 
 }  // namespace

@@ -22,14 +22,21 @@ namespace trimps {
 
 namespace {
 
-//! Adds the seconds from construction to destruction (after a fence) to a phase total.
-class PhaseTimer {
+//! One timed stretch of a phase: a Kokkos profiling region (seen by Kokkos Tools, e.g. the
+//! space-time stack or a Caliper connector) named after it, and the seconds from construction to
+//! destruction (after a fence) added to its total in PhaseTimes.
+class ScopedPhase {
  public:
-  explicit PhaseTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~PhaseTimer() {
+  ScopedPhase(const char* region, double& total) : total_(total), start_(std::chrono::steady_clock::now()) {
+    Kokkos::Profiling::pushRegion(region);
+  }
+  ~ScopedPhase() {
     Kokkos::fence();
+    Kokkos::Profiling::popRegion();
     total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
+  ScopedPhase(const ScopedPhase&) = delete;
+  ScopedPhase& operator=(const ScopedPhase&) = delete;
 
  private:
   double& total_;
@@ -82,7 +89,7 @@ void TimeStepper::updateNumberDensity() {
 }
 
 void TimeStepper::buildNeighbors(bool withCandidates) {
-  PhaseTimer t(times_.neighborSearch);
+  ScopedPhase t("trimps::neighbors", times_.neighborSearch);
   const ParticleSet& p = particles_;
   // A non-finite position throws on one rank only; every rank must leave the step together.
   agreeOnFailure(*distributed_.comm(),
@@ -90,7 +97,7 @@ void TimeStepper::buildNeighbors(bool withCandidates) {
 }
 
 void TimeStepper::redistribute(StepReport& report) {
-  PhaseTimer t(times_.distribution);
+  ScopedPhase t("trimps::distribution", times_.distribution);
   ParticleSet& p = particles_;
   report.distribution = distributed_.redistribute();
   resizeScratch(p.size());
@@ -98,14 +105,13 @@ void TimeStepper::redistribute(StepReport& report) {
   Kokkos::deep_copy(Kokkos::subview(startPosition_, owned, Kokkos::ALL), Kokkos::subview(p.position, owned, Kokkos::ALL));
 }
 
-void TimeStepper::predict(double dt, StepReport& report) {
+void TimeStepper::predict(double time, double dt) {
   ParticleSet& p = particles_;
-  const Halo& halo = distributed_.halo();
   // Neighbours at r^k serve the viscous term and the start-of-step state of ECS: two or three
   // kernels, not worth the candidate lists.
   buildNeighbors(false);
   {
-    PhaseTimer t(times_.operators);
+    ScopedPhase t("trimps::operators", times_.operators);
     if (method_.errorCompensation) {  // n^k and (Dn/Dt)^k, before anything moves
       computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, startNumberDensity_);
       numberDensityRate(neighbors_, parameters_.numberDensityKernel, p.velocity, p.kind, startRate_);
@@ -118,49 +124,58 @@ void TimeStepper::predict(double dt, StepReport& report) {
     }
     predictVelocityAndPosition(dt, viscousAcceleration_, options_.gravityX, options_.gravityY, p.kind, p.velocity,
                                p.position);
-    if (hasBody_) movePrescribedBody(dt);
+    if (hasBody_) movePrescribedBody(time, dt);
   }
+  ScopedPhase t("trimps::distribution", times_.distribution);
+  distributed_.halo().refresh(p.position, p.velocity);
+}
+
+void TimeStepper::collide(double dt, StepReport& report) {
   // Collisions at r*: the bins are from r^k, but the pair distances are read from the current
   // positions, and a Courant-limited step moves a particle far less than cellSize - alpha l0.
-  if (method_.stabilizer == ParticleStabilizer::Collision) {
-    {
-      PhaseTimer t(times_.distribution);
-      halo.refresh(p.position, p.velocity);
-    }
-    PhaseTimer t(times_.operators);
+  if (method_.stabilizer != ParticleStabilizer::Collision) return;
+  ParticleSet& p = particles_;
+  {
+    ScopedPhase t("trimps::operators", times_.operators);
     const int local = applyCollisions(neighbors_, parameters_.collisionDistance * parameters_.spacing,
                                       parameters_.restitution, dt, p.kind, p.velocity, p.position, velocityChange_);
     report.stabilizedPairs = static_cast<int>(globalSum(*distributed_.comm(), static_cast<long long>(local)));
   }
-  PhaseTimer t(times_.distribution);
-  halo.refresh(p.position, p.velocity);
+  ScopedPhase t("trimps::distribution", times_.distribution);
+  distributed_.halo().refresh(p.position, p.velocity);
 }
 
-void TimeStepper::assemblePoissonEquation(double dt, StepReport& report) {
+void TimeStepper::densityAndSurface(StepReport& report) {
   ParticleSet& p = particles_;
-  const Halo& halo = distributed_.halo();
   const auto owned = std::make_pair(0, p.numOwned);
   buildNeighbors(true);
+  ScopedPhase t("trimps::operators", times_.operators);
+  const auto& kernel = parameters_.numberDensityKernel;
+  computeNumberDensity(neighbors_, kernel.radius, p.numberDensity);
+  int surface = 0;
+  if (method_.surfaceDetection == SurfaceDetection::Asymmetry) {
+    auxiliaryVector(neighbors_, kernel, asymmetry_);
+    surface = detectFreeSurfaceByAsymmetry(Kokkos::subview(p.numberDensity, owned), asymmetry_, Kokkos::subview(p.kind, owned),
+                                           kernel, parameters_.freeSurfaceThreshold, parameters_.surfaceAsymmetryThreshold,
+                                           parameters_.thinFilmThreshold, Kokkos::subview(p.freeSurface, owned));
+  } else {
+    surface = detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),
+                                kernel.numberDensity, parameters_.freeSurfaceThreshold,
+                                Kokkos::subview(p.freeSurface, owned));
+  }
+  report.freeSurfaceParticles = static_cast<int>(globalSum(*distributed_.comm(), static_cast<long long>(surface)));
+  if (method_.spacePotential) {
+    if (method_.surfaceDetection != SurfaceDetection::Asymmetry) auxiliaryVector(neighbors_, kernel, asymmetry_);
+    markSpacePotential(asymmetry_, kernel, parameters_.surfaceAsymmetryThreshold, Kokkos::subview(p.freeSurface, owned));
+  }
+}
+
+void TimeStepper::assemblePressureEquation(double dt, StepReport& report) {
+  ParticleSet& p = particles_;
+  const Halo& halo = distributed_.halo();
   {
-    PhaseTimer t(times_.operators);
+    ScopedPhase t("trimps::operators", times_.operators);
     const auto& kernel = parameters_.numberDensityKernel;
-    computeNumberDensity(neighbors_, kernel.radius, p.numberDensity);
-    int surface = 0;
-    if (method_.surfaceDetection == SurfaceDetection::Asymmetry) {
-      auxiliaryVector(neighbors_, kernel, asymmetry_);
-      surface = detectFreeSurfaceByAsymmetry(Kokkos::subview(p.numberDensity, owned), asymmetry_, Kokkos::subview(p.kind, owned),
-                                             kernel, parameters_.freeSurfaceThreshold, parameters_.surfaceAsymmetryThreshold,
-                                             parameters_.thinFilmThreshold, Kokkos::subview(p.freeSurface, owned));
-    } else {
-      surface = detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),
-                                  kernel.numberDensity, parameters_.freeSurfaceThreshold,
-                                  Kokkos::subview(p.freeSurface, owned));
-    }
-    report.freeSurfaceParticles = static_cast<int>(globalSum(*distributed_.comm(), static_cast<long long>(surface)));
-    if (method_.spacePotential) {
-      if (method_.surfaceDetection != SurfaceDetection::Asymmetry) auxiliaryVector(neighbors_, kernel, asymmetry_);
-      markSpacePotential(asymmetry_, kernel, parameters_.surfaceAsymmetryThreshold, Kokkos::subview(p.freeSurface, owned));
-    }
     // With the space potential, surface particles keep their unknown but get no source.
     const IntView surfaceRows = method_.spacePotential ? p.freeSurface : IntView();
     poissonSource(method_.source, parameters_, dt, neighbors_, p.numberDensity, p.velocity, p.kind, work_, source_,
@@ -170,10 +185,10 @@ void TimeStepper::assemblePoissonEquation(double dt, StepReport& report) {
                            method_.wallDivergenceSource);
   }
   {
-    PhaseTimer t(times_.distribution);
+    ScopedPhase t("trimps::distribution", times_.distribution);
     halo.refresh(p.freeSurface);
   }
-  PhaseTimer t(times_.assembly);
+  ScopedPhase t("trimps::assembly", times_.assembly);
   PoissonScheme scheme;
   scheme.laplacian = method_.laplacian;
   report.assembly = poisson_.assemble(neighbors_, p, halo, source_, parameters_, dt, scheme);
@@ -185,12 +200,12 @@ void TimeStepper::solvePressure(StepReport& report) {
   report.solve = solver_.solve(poisson_.matrix(), poisson_.rightHandSide(), poisson_.solution(), poisson_.coordinates());
   times_.preconditionerSetup += report.solve.setupSeconds;
   times_.solve += report.solve.solveSeconds;
-  PhaseTimer t(times_.assembly);
+  ScopedPhase t("trimps::assembly", times_.assembly);
   poisson_.scatterSolution(particles_.pressure);
 }
 
 void TimeStepper::correct(double dt) {
-  PhaseTimer t(times_.operators);
+  ScopedPhase t("trimps::operators", times_.operators);
   ParticleSet& p = particles_;
   SymmetricTensorView correction;
   if (method_.gradientCorrection) {
@@ -214,20 +229,20 @@ void TimeStepper::regularize(double dt, StepReport& report) {
   // The step's neighbour list still serves: it was built at r*, and its candidates reach cellSize.
   if (stabilize) {
     {
-      PhaseTimer t(times_.distribution);
+      ScopedPhase t("trimps::distribution", times_.distribution);
       halo.refresh(p.position, p.velocity);
     }
-    PhaseTimer t(times_.operators);
+    ScopedPhase t("trimps::operators", times_.operators);
     const int local = applyDynamicStabilization(neighbors_, parameters_.stabilizationDistance * parameters_.spacing, dt,
                                                 p.kind, p.velocity, p.position, displacement_);
     report.stabilizedPairs = static_cast<int>(globalSum(comm, static_cast<long long>(local)));
   }
   if (method_.shifting) {
     {
-      PhaseTimer t(times_.distribution);
+      ScopedPhase t("trimps::distribution", times_.distribution);
       halo.refresh(p.position, p.velocity);
     }
-    PhaseTimer t(times_.operators);
+    ScopedPhase t("trimps::operators", times_.operators);
     const ShiftReport shift =
         shiftParticles(neighbors_, parameters_.numberDensityKernel, parameters_.spacing, parameters_.shiftingCoefficient,
                        parameters_.shiftingLimit, dt, p.kind, p.freeSurface, p.velocity, p.position,
@@ -235,6 +250,11 @@ void TimeStepper::regularize(double dt, StepReport& report) {
     report.shiftedParticles = static_cast<int>(globalSum(comm, static_cast<long long>(shift.shifted)));
     report.largestShift = globalMaximum(comm, shift.largestShift);
   }
+}
+
+void TimeStepper::check(StepReport& report) {
+  checkDisplacement(report);
+  measureEnergy(report);
 }
 
 void TimeStepper::checkDisplacement(StepReport& report) {
@@ -279,31 +299,51 @@ void TimeStepper::measureEnergy(StepReport& report) {
   report.potentialEnergy = mass * globalSum(*distributed_.comm(), height);
 }
 
-StepReport TimeStepper::advance(double dt) {
+StepReport TimeStepper::advance(double time, double dt) {
   StepReport report;
   report.dt = dt;
-  redistribute(report);             // 0. owners and ghosts for this step (r^k, u^k)
-  predict(dt, report);              // 1-2. u*, r* (viscosity, gravity, a moving wall), collisions
-  assemblePoissonEquation(dt, report);  // 3-4. neighbours, n*, free surface, source, matrix at r*
-  solvePressure(report);            // 4. CG + AMG; ghost pressures through the matrix's importer
-  correct(dt);                      // 5-6. grad p at r*, u = u* - dt/rho grad p, r = r* + dt u'
-  regularize(dt, report);           // DS and shifting at the corrected positions
-  checkDisplacement(report);
-  measureEnergy(report);
-  time_ += dt;
+  redistribute(report);                  // owners and ghosts for this step (r^k, u^k)
+  predict(time, dt);                     // u*, r*: viscosity, gravity, a moving wall
+  collide(dt, report);                   // the collision stabilizer at r*
+  densityAndSurface(report);             // neighbours at r*, n*, free surface (and space potential)
+  assemblePressureEquation(dt, report);  // source (MPS or HS, + ECS), matrix (standard or HL)
+  solvePressure(report);                 // CG + AMG; ghost pressures through the matrix's importer
+  correct(dt);                           // grad p at r*, u = u* - dt/rho grad p, r = r* + dt u'
+  regularize(dt, report);                // DS and shifting at the corrected positions
+  check(report);                         // displacement within the halo skin; the fluid's energy
   return report;
 }
 
-void TimeStepper::movePrescribedBody(double dt) {
-  const PaddleState now = body_.motion(time_), next = body_.motion(time_ + dt);
-  const double shift = next.displacement - now.displacement;
-  ParticleSet& p = particles_;
-  for (int i = 0; i < p.numOwned; ++i) {
-    if (!std::binary_search(body_.ids.begin(), body_.ids.end(), p.globalId(i))) continue;
-    p.position(i, 0) += shift;
-    p.velocity(i, 0) = next.velocity;
-    p.velocity(i, 1) = 0.0;
-  }
+void TimeStepper::setPrescribedBody(PrescribedBody body) {
+  bodyIds_ = GlobalIdView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::bodyIds"), body.ids.size());
+  const auto host = Kokkos::create_mirror_view(bodyIds_);
+  for (size_t k = 0; k < body.ids.size(); ++k) host(k) = body.ids[k];
+  Kokkos::deep_copy(bodyIds_, host);
+  motion_ = std::move(body.motion);
+  hasBody_ = true;
+}
+
+void TimeStepper::movePrescribedBody(double time, double dt) {
+  const PaddleState now = motion_(time), next = motion_(time + dt);
+  const double shift = next.displacement - now.displacement, speed = next.velocity;
+  const GlobalIdView ids = bodyIds_, globalId = particles_.globalId;
+  const VectorView position = particles_.position, velocity = particles_.velocity;
+  const int count = static_cast<int>(ids.extent(0));
+  Kokkos::parallel_for(
+      "trimps::MovePrescribedBody", RangePolicy(0, particles_.numOwned), KOKKOS_LAMBDA(const int i) {
+        // Binary search of the sorted body ids: is particle i part of the body?
+        const long long id = globalId(i);
+        int lo = 0, hi = count;
+        while (lo < hi) {
+          const int mid = (lo + hi) / 2;
+          if (ids(mid) < id) lo = mid + 1;
+          else hi = mid;
+        }
+        if (lo == count || ids(lo) != id) return;
+        position(i, 0) += shift;
+        velocity(i, 0) = speed;
+        velocity(i, 1) = 0.0;
+      });
 }
 
 }  // namespace trimps

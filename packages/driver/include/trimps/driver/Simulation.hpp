@@ -1,6 +1,6 @@
 //! \file Simulation.hpp
-//! The library's entry point: a validated case (Teuchos::ParameterList) and a communicator in,
-//! a run directory out. The `trimps` program is a thin client of this class, and so can be any
+//! The library's entry point: a case (a Teuchos::ParameterList as read from a file, or its typed
+//! CaseDescription) and a communicator in, a run directory out. The `trimps` program is a thin client of this class, and so can be any
 //! other Trilinos-based code.
 #pragma once
 
@@ -11,10 +11,10 @@
 
 #include <Teuchos_ParameterList.hpp>
 
-#include "trimps/driver/Probes.hpp"
-#include "trimps/driver/Sensors.hpp"
+#include "trimps/case/CaseDescription.hpp"
 #include "trimps/driver/TimeStepper.hpp"
-#include "trimps/driver/Wavemaker.hpp"
+#include "trimps/measurement/Probes.hpp"
+#include "trimps/measurement/Sensors.hpp"
 
 namespace trimps {
 
@@ -53,9 +53,12 @@ struct RunStatistics {
 
 class Simulation {
  public:
-  //! caseList is a case as read from a file (readCaseFile), validated here; throws CaseError on bad
-  //! input before anything is written. Collective over comm.
+  //! caseList is a case as read from a file (readCaseFile), checked and described here
+  //! (describeCase, with options.caseSource naming it); throws CaseError on bad input before
+  //! anything is written. Collective over comm.
   Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options = {});
+  //! A case already described (describeCase). Collective over comm.
+  Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options = {});
   ~Simulation();
 
   //! Runs to the end time, writing snapshots, probes and summary.json (always, also after a
@@ -80,9 +83,11 @@ class Simulation {
   //! The case's sensors; sensorValues() (collective) evaluates them now, in columnNames() order.
   const Sensors& sensors() const { return sensors_; }
   std::vector<double> sensorValues() const { return sensors_.evaluate(distributed_->particles(), *comm_); }
-  const MpsParameters& parameters() const { return parameters_; }
-  const Teuchos::ParameterList& validatedCase() const { return case_; }
-  const std::vector<Probe>& probes() const { return probes_; }
+  const MpsParameters& parameters() const { return case_.parameters; }
+  const Teuchos::ParameterList& validatedCase() const { return case_.validated; }
+  //! The run's typed description (its initial particles are freed once distributed).
+  const CaseDescription& caseDescription() const { return case_; }
+  const std::vector<Probe>& probes() const { return case_.probes; }
   const RunStatistics& statistics() const { return statistics_; }
   const PhaseTimes& phaseTimes() const { return stepper_->phaseTimes(); }
   const std::string& outputDirectory() const { return outputDirectory_; }
@@ -90,40 +95,22 @@ class Simulation {
 
  private:
   double nextTimeStep() const;
-  void setUpFineWindow();  //!< reads time/fine window; throws CaseError on an empty window
-  bool inFineWindow(double t) const;
   double probeIntervalAt(double t) const;     //!< the probe interval in force at time t
   double snapshotIntervalAt(double t) const;  //!< the snapshot interval in force at time t
   double fluidSpeed() const;  //!< collective: the fastest fluid particle
-  //! The wavemaker section: the paddle's particles (the tank's left wall above the floor) and its
-  //! motion; throws CaseError on an unusable design or motion file.
-  PrescribedBody setUpWavemaker(const HostParticles& initial);
-  void writeSummary() const;
+  void writeSummary() const;  //!< summary.json (RunSummary.cpp)
   void printProgress(const StepReport& report, double wallElapsed, bool force);
 
   Teuchos::RCP<const Comm> comm_;
   SimulationOptions options_;
-  Teuchos::ParameterList case_;
-  Method method_;
-  MpsParameters parameters_;
+  CaseDescription case_;
   std::unique_ptr<DistributedParticles> distributed_;
   KindCounts counts_;
-  std::vector<Probe> probes_;
   Sensors sensors_;
-  //! The case's time/fine window: a smaller step and denser output between start and end.
-  struct FineWindow {
-    bool enabled = false;
-    double start = 0.0, end = 0.0, dt = 0.0, probeInterval = 0.0, snapshotInterval = 0.0;
-  };
-  FineWindow fineWindow_;
-  double paddleStroke_ = 0.0;  //!< the stroke the paddle moves with (theory or the case's calibrated value)
-  std::string wavemakerDescription_;  //!< the design and its checks, printed at the start of run()
-  RegularWaveDesign wavemakerDesign_;
-  long long paddleParticles_ = 0;
   std::unique_ptr<PressureSolver> solver_;
   std::unique_ptr<TimeStepper> stepper_;
   std::string outputDirectory_;
-  double time_ = 0.0;
+  double time_ = 0.0;  //!< the simulated time: its one owner (the stepper is told it each step)
   RunStatistics statistics_;
   double lastProgressWall_ = -1.0e300;
 };

@@ -5,8 +5,8 @@
 #include <functional>
 #include <vector>
 
+#include "trimps/case/Wavemaker.hpp"
 #include "trimps/distribution/DistributedParticles.hpp"
-#include "trimps/driver/Wavemaker.hpp"
 #include "trimps/neighbors/CellList.hpp"
 #include "trimps/operator/MpsParameters.hpp"
 #include "trimps/operator/PoissonMatrix.hpp"
@@ -61,29 +61,33 @@ class TimeStepper {
   TimeStepper(DistributedParticles& particles, const MpsParameters& parameters, const Method& method,
               const StepOptions& options, PressureSolver& solver);
 
-  //! Collective. Advances the particles by dt, in named phases:
+  //! Collective. Advances the particles from `time` to `time + dt` (the caller owns the time), in
+  //! named phases, each a member function below and a Kokkos profiling region per timed part:
   //!   redistribute: rebalance if needed, migrate, rebuild ghosts (ghosts hold r, u of step k)
-  //!   predict: [ECS: n^k, Dn/Dt^k] u* = u + dt (nu lap u + g), r* = r + dt u* (neighbours at r)
-  //!            -> refresh r*, u*; collisions at r* (collision stabilizer) -> refresh r*, u*
-  //!   assemblePoissonEquation: neighbours at r*, n*, free surface (Dirichlet set), source (MPS or
-  //!            HS, + ECS) -> refresh surface flag; matrix (standard or HL Laplacian)
+  //!   predict: [ECS: n^k, Dn/Dt^k] u* = u + dt (nu lap u + g), r* = r + dt u* (neighbours at r),
+  //!            a prescribed body moved to its place at time + dt           -> refresh r*, u*
+  //!   collide: the collision stabilizer at r* (when the method has it)     -> refresh r*, u*
+  //!   densityAndSurface: neighbours at r*, n*, free surface (the Dirichlet set), space potential
+  //!   assemblePressureEquation: source (MPS or HS, + ECS) -> refresh surface flag; matrix
+  //!            (standard or HL Laplacian)
   //!   solvePressure: CG + AMG for p                               -> ghost p by the matrix importer
   //!   correct: grad p (MPS, CMPS or difference; GC) at r*, u = u* - dt/rho grad p, r = r* + dt u'
-  //!   regularize: -> refresh r, u; DS; -> refresh r, u; shifting (each when the method has it).
+  //!   regularize: -> refresh r, u; DS; -> refresh r, u; shifting (each when the method has it)
+  //!   check: no particle moved more than half the halo skin; the fluid's energy.
   //! Kernels compute the owned particles; the refreshes are the only places ghosts change.
   //! A solve that does not converge is reported in StepReport, not thrown: the caller applies the
   //! failure policy. Throws std::runtime_error on every rank when a particle moved more than half
   //! the halo skin (its ghosts would have missed neighbours). The number density field left in the
   //! particles is n* of this step.
-  StepReport advance(double dt);
+  StepReport advance(double time, double dt);
 
   //! Number density of the owned particles at the current positions (for the initial snapshot).
   void updateNumberDensity();
 
   //! From now on, the body's particles move with its motion: in each step's prediction they are
   //! placed at rest + x(t + dt) with velocity (v(t + dt), 0), so the PPE, its HS source and the
-  //! collisions see the moving wall. Time starts at 0 with the first step.
-  void setPrescribedBody(PrescribedBody body) { body_ = std::move(body); hasBody_ = true; }
+  //! collisions see the moving wall. body.ids must be sorted.
+  void setPrescribedBody(PrescribedBody body);
 
   const PhaseTimes& phaseTimes() const { return times_; }
   PhaseTimes& phaseTimes() { return times_; }
@@ -93,19 +97,22 @@ class TimeStepper {
   void resizeScratch(int n);
   //! The phases of advance(), in order.
   void redistribute(StepReport& report);
-  void predict(double dt, StepReport& report);
-  void assemblePoissonEquation(double dt, StepReport& report);
+  void predict(double time, double dt);
+  void collide(double dt, StepReport& report);
+  void densityAndSurface(StepReport& report);
+  void assemblePressureEquation(double dt, StepReport& report);
   void solvePressure(StepReport& report);
   void correct(double dt);
   void regularize(double dt, StepReport& report);
+  void check(StepReport& report);
   //! Throws on every rank when a particle moved more than half the halo skin in this step.
   void checkDisplacement(StepReport& report);
   //! Kinetic and potential energy of the fluid into the report (a diagnostic: waves, conservation).
   void measureEnergy(StepReport& report);
   //! Neighbours at the current positions (cell size: the largest radius), agreed on failure.
   void buildNeighbors(bool withCandidates);
-  //! Moves the owned particles of the prescribed body from time_ to time_ + dt (host loop).
-  void movePrescribedBody(double dt);
+  //! Moves the owned particles of the prescribed body from time to time + dt (a kernel).
+  void movePrescribedBody(double time, double dt);
 
   DistributedParticles& distributed_;
   ParticleSet& particles_;
@@ -123,8 +130,8 @@ class TimeStepper {
   SymmetricTensorView correction_;             // GC: the corrective matrix
   VectorView displacement_;                    // DS and shifting: this step's moves
   PhaseTimes times_;
-  double time_ = 0.0;
-  PrescribedBody body_;
+  GlobalIdView bodyIds_;                          // the prescribed body's sorted global ids
+  std::function<PaddleState(double)> motion_;  // and its motion
   bool hasBody_ = false;
 };
 

@@ -1,6 +1,5 @@
 //! \file PngWriter.hpp
-//! A minimal PNG encoder (8-bit RGB, uncompressed deflate blocks): enough for preview pictures,
-//! without a dependency on libpng or zlib.
+//! PNG pictures (8-bit RGB) written with libpng, for the preview pictures.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +8,9 @@
 
 namespace trimps {
 
-//! Writes width x height pixels, rgb holding 3 bytes per pixel row by row from the top. Throws
-//! std::invalid_argument on a size mismatch and std::runtime_error naming the path when the file
-//! cannot be written.
+//! Writes width x height pixels, rgb holding 3 bytes per pixel row by row from the top, as an
+//! 8-bit RGB PNG with libpng's default compression. Throws std::invalid_argument on a size
+//! mismatch and std::runtime_error naming the path when the file cannot be written.
 void writePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 
 }  // namespace trimps

@@ -1,7 +1,7 @@
 //! \file CaseSchema.hpp
 //! The declared schema of a TriMPS case: every key with its type, default, limits and meaning.
-//! One place for each fact: validation, defaults, `--set` typing and the README's case-file
-//! reference (`trimps --describe-case`) all come from the table in CaseSchema.cpp.
+//! One place for each fact: validation, defaults, `--set` typing and the case-file reference
+//! (docs/case-reference.md, `trimps --describe-case`) all come from the table in CaseSchema.cpp.
 #pragma once
 
 #include <string>
@@ -24,11 +24,11 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
 
 //! Checks caseList against the schema and returns the complete list with every default filled in.
 //! Throws CaseError (message: "<source>: <key path>: <problem> (<valid choices>)") on an unknown
-//! key, a wrong type, a value out of range, a missing required key or section, or inconsistent
-//! geometry (fluid outside the tank, overlapping fluid regions or obstacles, degenerate polylines and
-//! polygons, sizes off the particle lattice).
-//! Integers are accepted where reals are expected. Belos and MueLu keys are checked by name.
-Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source);
+//! key, a wrong type, a value out of range, a missing required key or section, fluid blocks
+//! outside the tank or off the particle lattice, or a probe or sensor name that cannot be a CSV
+//! column. Integers are accepted where reals are expected. Belos and MueLu keys are checked by name.
+//! The checks that need the geometry's shapes or particles are describeCase()'s (CaseDescription.hpp).
+Teuchos::ParameterList validateCaseKeys(const Teuchos::ParameterList& caseList, const std::string& source);
 
 //! The case-file reference as Markdown: every key, its type, default and meaning.
 std::string describeCaseSchema();

@@ -1,7 +1,5 @@
 //! \file Geometry.cpp
-#include "trimps/driver/Geometry.hpp"
-
-#include <Teuchos_Array.hpp>
+#include "trimps/geometry/Geometry.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -11,8 +9,6 @@
 #include <sstream>
 #include <utility>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/CaseSchema.hpp"
 
 namespace trimps {
 
@@ -33,8 +29,8 @@ std::string text(Vec2 p) {
   return out.str();
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& problem) {
-  throw CaseError(source + ": " + path + ": " + problem);
+[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+  throw GeometryError(path + ": " + problem);
 }
 
 struct Segment {
@@ -190,23 +186,6 @@ bool segmentsCross(Vec2 p, Vec2 q, Vec2 r, Vec2 s, double eps) {
   return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
 }
 
-std::vector<Vec2> pointsOf(const Teuchos::ParameterList& item) {
-  std::vector<Vec2> points;
-  const auto& raw = item.get<Teuchos::Array<double>>("points");
-  for (int k = 0; k + 1 < static_cast<int>(raw.size()); k += 2) points.push_back({raw[k], raw[k + 1]});
-  return points;
-}
-
-template <class T>
-T valueOr(const Teuchos::ParameterList& list, const std::string& name, T fallback) {
-  return list.isType<T>(name) ? list.get<T>(name) : fallback;
-}
-
-const Teuchos::ParameterList& sublistOrEmpty(const Teuchos::ParameterList& list, const std::string& name) {
-  static const Teuchos::ParameterList empty;
-  return list.isSublist(name) ? list.sublist(name) : empty;
-}
-
 //! The lattice of cell centres.
 struct Lattice {
   double l0;
@@ -323,30 +302,13 @@ Generated generate(const CaseGeometry& g) {
 
 // --- checks -------------------------------------------------------------------------------------
 
-void checkPointList(const Teuchos::ParameterList& item, const std::string& path, size_t minimum,
-                    const std::string& source) {
-  const auto& raw = item.get<Teuchos::Array<double>>("points");
-  if (raw.size() % 2 != 0) {
-    fail(source, path + "/points",
-         "has an odd number of coordinates (" + std::to_string(raw.size()) + "): expected [x0, y0, x1, y1, ...]");
-  }
-  if (static_cast<size_t>(raw.size()) < 2 * minimum) {
-    fail(source, path + "/points",
-         "needs at least " + std::to_string(minimum) + " points (" + std::to_string(2 * minimum) +
-             " coordinates), got " + std::to_string(raw.size() / 2));
-  }
-  for (const double v : raw)
-    if (!std::isfinite(v)) fail(source, path + "/points", "coordinates must be finite");
-}
-
-void checkPolyline(const std::vector<Vec2>& pts, bool closed, const std::string& path, double l0,
-                   const std::string& source) {
+void checkPolyline(const std::vector<Vec2>& pts, bool closed, const std::string& path, double l0) {
   const size_t n = pts.size();
   const size_t m = closed ? n : n - 1;
   for (size_t k = 0; k < m; ++k) {
     const Vec2 a = pts[k], b = pts[(k + 1) % n];
     if (norm(b - a) <= 1.0e-9 * l0) {
-      fail(source, path + "/points",
+      fail(path + "/points",
            "zero-length segment from vertex " + std::to_string(k) + " " + text(a) + " to vertex " +
                std::to_string((k + 1) % n) + " " + text(b) + (closed && k + 1 == n ? " (the polygon closes itself: do not repeat the first point)" : ""));
     }
@@ -362,18 +324,18 @@ void checkPolyline(const std::vector<Vec2>& pts, bool closed, const std::string&
         const Vec2 u = adjacentAfter ? b - a : a - b, v = adjacentAfter ? d - c : c - d;
         const Vec2 shared = adjacentAfter ? b : a;
         if (std::abs(cross(u, v)) <= 1.0e-12 * norm(u) * norm(v) && dot(u, v) < 0.0) {
-          fail(source, path + "/points", "folds back on itself at vertex " + text(shared));
+          fail(path + "/points", "folds back on itself at vertex " + text(shared));
         }
         continue;
       }
       if (segmentsMeet(a, b, c, d, eps)) {
-        fail(source, path + "/points",
+        fail(path + "/points",
              "intersects itself: segment " + text(a) + "-" + text(b) + " meets segment " + text(c) + "-" + text(d));
       }
     }
   }
   if (closed && std::abs(signedArea(pts)) <= 1.0e-9 * l0 * l0) {
-    fail(source, path + "/points", "encloses zero area (its vertices are collinear)");
+    fail(path + "/points", "encloses zero area (its vertices are collinear)");
   }
 }
 
@@ -401,110 +363,21 @@ std::string polygonsOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>&
 
 }  // namespace
 
-CaseGeometry readCaseGeometry(const Teuchos::ParameterList& c) {
-  CaseGeometry g;
-  g.spacing = c.sublist("particles").get<double>("spacing");
-  const auto& geometry = c.sublist("geometry");
-  const std::string root = std::string(caseRootName) + "/geometry/";
-  const auto& tank = sublistOrEmpty(geometry, "tank");
-  const bool tankEnabled = valueOr<bool>(tank, "enabled", true);
-  if (tankEnabled) {
-    const double x0 = tank.get<double>("x min"), x1 = tank.get<double>("x max");
-    const double y0 = tank.get<double>("y min"), top = y0 + tank.get<double>("height");
-    GeometryShape s;
-    s.kind = GeometryShape::Kind::Tank;
-    s.name = "tank";
-    s.path = root + "tank";
-    s.points = {{x0, top}, {x0, y0}, {x1, y0}, {x1, top}};
-    s.behindLeft = false;  // fluid on the left
-    s.wallLayers = tank.get<int>("wall layers");
-    s.dummyLayers = tank.get<int>("dummy layers");
-    g.shapes.push_back(s);
-    g.origin = {x0, y0};
-  } else if (geometry.isParameter("lattice origin")) {
-    const auto& o = geometry.get<Teuchos::Array<double>>("lattice origin");
-    if (o.size() >= 2) g.origin = {o[0], o[1]};
-  }
-  const auto& walls = sublistOrEmpty(geometry, "walls");
-  for (auto it = walls.begin(); it != walls.end(); ++it) {
-    const auto& w = walls.sublist(walls.name(it));
-    GeometryShape s;
-    s.kind = GeometryShape::Kind::Wall;
-    s.name = walls.name(it);
-    s.path = root + "walls/" + s.name;
-    s.points = pointsOf(w);
-    s.closed = valueOr<bool>(w, "closed", false);
-    s.behindLeft = valueOr<std::string>(w, "fluid side", "left") == "right";
-    s.wallLayers = valueOr<int>(w, "wall layers", 2);
-    s.dummyLayers = valueOr<int>(w, "dummy layers", 2);
-    g.shapes.push_back(s);
-  }
-  const auto& obstacles = sublistOrEmpty(geometry, "obstacles");
-  for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
-    const auto& o = obstacles.sublist(obstacles.name(it));
-    GeometryShape s;
-    s.kind = GeometryShape::Kind::Obstacle;
-    s.name = obstacles.name(it);
-    s.path = root + "obstacles/" + s.name;
-    s.points = pointsOf(o);
-    s.closed = true;
-    s.behindLeft = s.points.size() >= 3 && signedArea(s.points) > 0.0;  // inside is behind
-    s.wallLayers = valueOr<int>(o, "wall layers", 2);
-    s.dummyLayers = valueOr<int>(o, "dummy layers", 2);
-    g.shapes.push_back(s);
-  }
-  const auto& boxes = sublistOrEmpty(geometry, "fluid");
-  for (auto it = boxes.begin(); it != boxes.end(); ++it) {
-    const auto& b = boxes.sublist(boxes.name(it));
-    FluidRegion r;
-    r.name = boxes.name(it);
-    r.path = root + "fluid/" + r.name;
-    r.box = true;
-    const double xa = b.get<double>("x min"), xb = b.get<double>("x max");
-    const double ya = b.get<double>("y min"), yb = b.get<double>("y max");
-    r.polygon = {{xa, ya}, {xb, ya}, {xb, yb}, {xa, yb}};
-    r.level = infinity;
-    g.fluids.push_back(r);
-  }
-  const auto& polygons = sublistOrEmpty(geometry, "fluid polygons");
-  for (auto it = polygons.begin(); it != polygons.end(); ++it) {
-    const auto& p = polygons.sublist(polygons.name(it));
-    FluidRegion r;
-    r.name = polygons.name(it);
-    r.path = root + "fluid polygons/" + r.name;
-    r.polygon = pointsOf(p);
-    r.level = valueOr<double>(p, "still water level", infinity);
-    g.fluids.push_back(r);
-  }
-  return g;
-}
-
-void checkCaseGeometry(const Teuchos::ParameterList& c, const std::string& source) {
-  const double l0 = c.sublist("particles").get<double>("spacing");
-  const auto& geometry = c.sublist("geometry");
-  const std::string root = std::string(caseRootName) + "/geometry/";
-  for (const auto& [section, minimum] : {std::pair<const char*, size_t>{"walls", 2}, {"obstacles", 3}, {"fluid polygons", 3}}) {
-    const auto& items = sublistOrEmpty(geometry, section);
-    for (auto it = items.begin(); it != items.end(); ++it) {
-      const auto& item = items.sublist(items.name(it));
-      const bool closed = std::string(section) != "walls" || valueOr<bool>(item, "closed", false);
-      checkPointList(item, root + section + "/" + items.name(it), closed ? 3 : minimum, source);
-    }
-  }
-  const CaseGeometry g = readCaseGeometry(c);
+std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& g) {
+  const double l0 = g.spacing;
   if (g.shapes.empty()) {
-    fail(source, root.substr(0, root.size() - 1),
+    fail(g.path,
          "has no wall: enable the tank or give at least one entry under walls or obstacles");
   }
   if (g.fluids.empty()) {
-    fail(source, root.substr(0, root.size() - 1),
+    fail(g.path,
          "has no fluid: give at least one entry under fluid (boxes) or fluid polygons");
   }
   for (const auto& s : g.shapes) {
-    if (s.kind != GeometryShape::Kind::Tank) checkPolyline(s.points, s.closed, s.path, l0, source);
+    if (s.kind != GeometryShape::Kind::Tank) checkPolyline(s.points, s.closed, s.path, l0);
   }
   for (const auto& r : g.fluids) {
-    if (!r.box) checkPolyline(r.polygon, true, r.path, l0, source);
+    if (!r.box) checkPolyline(r.polygon, true, r.path, l0);
   }
   // Obstacles must not overlap each other.
   std::vector<const GeometryShape*> obstacles;
@@ -513,7 +386,7 @@ void checkCaseGeometry(const Teuchos::ParameterList& c, const std::string& sourc
   for (size_t a = 0; a < obstacles.size(); ++a)
     for (size_t b = 0; b < a; ++b)
       if (const std::string where = polygonsOverlap(obstacles[a]->points, obstacles[b]->points, l0); !where.empty())
-        fail(source, obstacles[a]->path, "overlaps obstacle '" + obstacles[b]->name + "' (" + where + ")");
+        fail(obstacles[a]->path, "overlaps obstacle '" + obstacles[b]->name + "' (" + where + ")");
   // Fluid regions must not share lattice points with each other. An obstacle inside a fluid region
   // is fine: like the wall behind a wall polyline, it takes the lattice points it covers, and the
   // water fills around it to the still-water level.
@@ -527,7 +400,7 @@ void checkCaseGeometry(const Teuchos::ParameterList& c, const std::string& sourc
       for (const auto& ij : points) {
         if (!cells[q].count(ij)) continue;
         const Vec2 p = lat.at(ij.first, ij.second);
-        fail(source, region.path,
+        fail(region.path,
              "overlaps fluid " + std::string(g.fluids[q].box ? "block" : "polygon") + " '" + g.fluids[q].name +
                  "' (both hold the lattice point " + text(p) + ")");
       }
@@ -536,11 +409,12 @@ void checkCaseGeometry(const Teuchos::ParameterList& c, const std::string& sourc
   const Generated generated = generate(g);
   for (size_t r = 0; r < g.fluids.size(); ++r) {
     if (generated.fluidPerRegion[r] == 0) {
-      fail(source, g.fluids[r].path,
+      fail(g.fluids[r].path,
            "holds no fluid particle: it lies behind a wall, below its still water level's first row or between "
            "lattice points");
     }
   }
+  return generated.particles;
 }
 
 std::vector<SeedParticle> generateParticles(const CaseGeometry& geometry) { return generate(geometry).particles; }
@@ -562,6 +436,23 @@ std::vector<GeometryFace> geometryFaces(const CaseGeometry& g) {
     }
   }
   return faces;
+}
+
+double polygonSignedArea(const std::vector<Vec2>& polygon) { return signedArea(polygon); }
+
+ParticleSet makeParticleSet(const std::vector<SeedParticle>& seeds) {
+  ParticleSet particles(static_cast<int>(seeds.size()));
+  auto host = copyToHost(particles);
+  for (size_t k = 0; k < seeds.size(); ++k) {
+    host.position(k, 0) = seeds[k].x;
+    host.position(k, 1) = seeds[k].y;
+    host.kind(k) = kindCode(seeds[k].kind);
+    host.globalId(k) = static_cast<long long>(k);
+  }
+  Kokkos::deep_copy(particles.position, host.position);
+  Kokkos::deep_copy(particles.kind, host.kind);
+  Kokkos::deep_copy(particles.globalId, host.globalId);
+  return particles;
 }
 
 }  // namespace trimps

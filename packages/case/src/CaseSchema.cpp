@@ -1,7 +1,7 @@
 //! \file CaseSchema.cpp
 //! The schema table and the code that checks a case against it. To add a key: add one line to
-//! buildSchema(); validation, defaults, --set and the README reference follow from it.
-#include "trimps/driver/CaseSchema.hpp"
+//! buildSchema(); validation, defaults, --set and docs/case-reference.md follow from it.
+#include "trimps/case/CaseSchema.hpp"
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Teuchos_YamlParameterListHelpers.hpp>
@@ -13,8 +13,7 @@
 #include <sstream>
 #include <utility>
 
-#include "trimps/driver/CaseError.hpp"
-#include "trimps/driver/Geometry.hpp"
+#include "trimps/case/CaseError.hpp"
 #include "trimps/solver/PressureSolver.hpp"
 
 namespace trimps {
@@ -170,7 +169,7 @@ SectionSpec buildSchema() {
   SectionSpec kernel = section("kernel", "Radii of influence r_e, in multiples of the spacing l0.");
   // 3.1 l0 for every operator: with 2.1 l0 the number density of the square lattice responds 1.42
   // times faster to a uniform compression than the MPS source assumes (n0 d), above the 4/3 at
-  // which the MPS source's step-to-step correction oscillates and grows (README, Methods).
+  // which the MPS source's step-to-step correction oscillates and grows (docs/methods.md).
   kernel.keys = {real("number density radius", "3.1",
                       "r_e of the number density, free-surface test and HS source", 1.0, true, 5.0),
                  real("gradient radius", "3.1", "r_e of the pressure gradient", 1.0, true, 5.0),
@@ -199,7 +198,7 @@ SectionSpec buildSchema() {
       choice("cmps minimum", "global",
              "p_hat of the CMPS gradient (eq. 9): global = the minimum over all particles (0 with clamping); "
              "neighbourhood = eq. (3) as printed, which makes the CMPS gradient of a linear field vanish "
-             "(see README, Methods)",
+             "(see docs/methods.md)",
              {"global", "neighbourhood"}),
       underMethod(real("mixed source coefficient", "0.0",
                        "gamma: HS source + gamma * MPS source (0 = the CMPS-HS paper's pure HS source); it restores a drifted "
@@ -747,8 +746,6 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     }
     blocks.push_back(block);
   }
-  // Wall polylines, obstacles and fluid polygons; overlaps; fluid regions that hold no particle.
-  checkCaseGeometry(c, source);
   // Probe and sensor names become CSV column names next to "time".
   for (const char* section : {"probes", "pressure sensors", "force sensors", "wave gauges"}) {
     const auto& items = c.sublist(section);
@@ -904,7 +901,7 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
   setTyped(*list, parts.back(), value, key, assignment);
 }
 
-Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source) {
+Teuchos::ParameterList validateCaseKeys(const Teuchos::ParameterList& caseList, const std::string& source) {
   Teuchos::ParameterList out(caseRootName);
   validateSection(caseList, out, schema(), source, caseRootName);
   applyMethodDefaults(caseList, out, schema(), out.get<std::string>("method"));

@@ -1,5 +1,5 @@
 //! \file Wavemaker.cpp
-#include "trimps/driver/Wavemaker.hpp"
+#include "trimps/case/Wavemaker.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -19,11 +19,11 @@
 //! shapes' particles: tank, walls, obstacles (case order), each row by row.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Teuchos_ParameterList.hpp>
-
+#include "trimps/particles/ParticleSet.hpp"
 #include "trimps/particles/Types.hpp"
 
 namespace trimps {
@@ -53,6 +53,7 @@ struct FluidRegion {
 };
 
 struct CaseGeometry {
+  std::string path = "geometry";  //!< the geometry's key path, for messages
   double spacing = 0.0;
   Vec2 origin;
   std::vector<GeometryShape> shapes;  //!< tank, walls, obstacles
@@ -70,15 +71,19 @@ struct SeedParticle {
   ParticleKind kind;
 };
 
-//! Reads the geometry of a validated case (no checks).
-CaseGeometry readCaseGeometry(const Teuchos::ParameterList& validatedCase);
+//! Degenerate or inconsistent geometry. The message is "<key path>: <problem>", the key path
+//! being the offending shape's or region's `path`.
+class GeometryError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
-//! Throws CaseError "<source>: <key path>: <problem>" on degenerate or overlapping geometry: too
-//! few points, an odd number of coordinates, a zero-length segment, a self-intersecting or folded
-//! polyline, a polygon of zero area, overlapping obstacles, a fluid region overlapping another or
-//! an obstacle, or a fluid region that holds no fluid particle (behind a wall).
-//! Also checks the raw point lists of the validated case (their key paths name the error).
-void checkCaseGeometry(const Teuchos::ParameterList& validatedCase, const std::string& source);
+//! Checks the geometry and returns its particles (generated once), in global-id order. Throws
+//! GeometryError on degenerate or overlapping geometry: a zero-length segment, a self-intersecting
+//! or folded polyline, a polygon of zero area, overlapping obstacles, a fluid region overlapping
+//! another, or a fluid region that holds no fluid particle (behind a wall); also when there is no
+//! wall or no fluid at all.
+std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& geometry);
 
 //! Every particle of the geometry, in global-id order (see the file comment).
 std::vector<SeedParticle> generateParticles(const CaseGeometry& geometry);
@@ -86,5 +91,11 @@ std::vector<SeedParticle> generateParticles(const CaseGeometry& geometry);
 //! Every wall face: the tank's "left", "right" and "bottom", then each wall's segments
 //! ("<name> segment <k>") and each obstacle's edges ("<name> edge <k>"), normals into the wall.
 std::vector<GeometryFace> geometryFaces(const CaseGeometry& geometry);
+
+//! The signed area of a polygon (> 0: counter-clockwise).
+double polygonSignedArea(const std::vector<Vec2>& polygon);
+
+//! A ParticleSet holding the seeds, global id = index, at rest.
+ParticleSet makeParticleSet(const std::vector<SeedParticle>& seeds);
 
 }  // namespace trimps

@@ -1,0 +1,352 @@
+//! \file CaseDescription.cpp
+//! From a case list to the typed description of the run: every check that needs more than the
+//! schema (the geometry's shapes, the particles, the sensors, the fine window, the wavemaker) is here.
+#include "trimps/case/CaseDescription.hpp"
+
+#include <Teuchos_Array.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
+
+namespace trimps {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& problem) {
+  throw CaseError(source + ": " + path + ": " + problem);
+}
+
+std::vector<Vec2> pointsOf(const Teuchos::ParameterList& item) {
+  std::vector<Vec2> points;
+  const auto& raw = item.get<Teuchos::Array<double>>("points");
+  for (int k = 0; k + 1 < static_cast<int>(raw.size()); k += 2) points.push_back({raw[k], raw[k + 1]});
+  return points;
+}
+
+const Teuchos::ParameterList& sublistOrEmpty(const Teuchos::ParameterList& list, const std::string& name) {
+  static const Teuchos::ParameterList empty;
+  return list.isSublist(name) ? list.sublist(name) : empty;
+}
+
+
+void checkPointList(const Teuchos::ParameterList& item, const std::string& path, size_t minimum,
+                    const std::string& source) {
+  const auto& raw = item.get<Teuchos::Array<double>>("points");
+  if (raw.size() % 2 != 0) {
+    fail(source, path + "/points",
+         "has an odd number of coordinates (" + std::to_string(raw.size()) + "): expected [x0, y0, x1, y1, ...]");
+  }
+  if (static_cast<size_t>(raw.size()) < 2 * minimum) {
+    fail(source, path + "/points",
+         "needs at least " + std::to_string(minimum) + " points (" + std::to_string(2 * minimum) +
+             " coordinates), got " + std::to_string(raw.size() / 2));
+  }
+  for (const double v : raw)
+    if (!std::isfinite(v)) fail(source, path + "/points", "coordinates must be finite");
+}
+
+
+//! The raw point lists of walls, obstacles and fluid polygons: even, long enough, finite.
+void checkPointLists(const Teuchos::ParameterList& c, const std::string& source) {
+  const auto& geometry = c.sublist("geometry");
+  const std::string root = std::string(caseRootName) + "/geometry/";
+  for (const auto& [section, minimum] : {std::pair<const char*, size_t>{"walls", 2}, {"obstacles", 3}, {"fluid polygons", 3}}) {
+    const auto& items = sublistOrEmpty(geometry, section);
+    for (auto it = items.begin(); it != items.end(); ++it) {
+      const auto& item = items.sublist(items.name(it));
+      const bool closed = std::string(section) != "walls" || item.get<bool>("closed");
+      checkPointList(item, root + section + "/" + items.name(it), closed ? 3 : minimum, source);
+    }
+  }
+}
+
+FineWindow readFineWindow(const Teuchos::ParameterList& c, const std::string& source) {
+  FineWindow window;
+  const auto& w = c.sublist("time").sublist("fine window");
+  if (!w.get<bool>("enabled")) return window;
+  const std::string path = source + ": " + caseRootName + "/time/fine window";
+  for (const char* key : {"start", "end", "dt"}) {
+    if (!w.isParameter(key)) throw CaseError(path + "/" + key + ": required when the fine window is enabled");
+  }
+  window.enabled = true;
+  window.start = w.get<double>("start");
+  window.end = w.get<double>("end");
+  window.dt = w.get<double>("dt");
+  window.probeInterval = w.get<double>("probe interval");
+  window.snapshotInterval = w.get<double>("snapshot interval");
+  if (!(window.end > window.start)) {
+    std::ostringstream msg;
+    msg << path << ": end (" << window.end << " s) must come after start (" << window.start << " s)";
+    throw CaseError(msg.str());
+  }
+  return window;
+}
+
+//! The paddle's particles (the tank's left wall above the floor) and its motion.
+WavemakerSettings readWavemaker(const Teuchos::ParameterList& c, const std::vector<SeedParticle>& initial,
+                                const std::string& source) {
+  WavemakerSettings wavemaker;
+  const auto& w = c.sublist("wavemaker");
+  if (!w.get<bool>("enabled")) return wavemaker;
+  wavemaker.enabled = true;
+  const std::string path = source + ": " + caseRootName + "/wavemaker";
+  const auto& tank = c.sublist("geometry").sublist("tank");
+  if (!tank.get<bool>("enabled")) throw CaseError(path + ": the wavemaker moves the tank's left wall; enable the tank");
+  const double x0 = tank.get<double>("x min"), y0 = tank.get<double>("y min");
+  for (size_t i = 0; i < initial.size(); ++i) {
+    if (initial[i].kind != ParticleKind::Fluid && initial[i].x < x0 && initial[i].y > y0)
+      wavemaker.paddleIds.push_back(static_cast<long long>(i));
+  }
+  wavemaker.motion = w.get<std::string>("motion");
+  if (wavemaker.motion == "regular") {
+    for (const char* key : {"height", "period", "depth"}) {
+      if (!(w.get<double>(key) > 0.0)) throw CaseError(path + "/" + key + ": required for regular waves");
+    }
+    try {
+      wavemaker.design = designRegularWave(w.get<double>("height"), w.get<double>("period"), w.get<double>("depth"),
+                                           -c.sublist("physics").get<double>("gravity"));
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(path + ": " + e.what() + " (the design needs gravity pointing down)");
+    }
+    wavemaker.description = wavemaker.design.describe();
+    wavemaker.stroke = wavemaker.design.stroke;
+    if (w.get<double>("stroke") > 0.0) {
+      wavemaker.stroke = w.get<double>("stroke");
+      std::ostringstream note;
+      note << "\nwavemaker: stroke set in the case: S = " << wavemaker.stroke << " m ("
+           << wavemaker.stroke / wavemaker.design.stroke << " x the first-order stroke)";
+      wavemaker.description += note.str();
+    }
+    const PistonMotion motion(wavemaker.stroke, wavemaker.design.period, w.get<double>("ramp periods"), true);
+    wavemaker.motionAt = [motion](double t) { return motion.at(t); };
+  } else {
+    const std::string file = w.get<std::string>("motion file");
+    if (file.empty() || file == "none") throw CaseError(path + "/motion file: required for motion: table");
+    try {
+      const auto table = TabulatedMotion::fromCsv(file);
+      wavemaker.motionAt = [table](double t) { return table.at(t); };
+    } catch (const std::runtime_error& e) {
+      throw CaseError(path + "/motion file: " + e.what());
+    }
+    wavemaker.description = "wavemaker: paddle motion from " + file;
+  }
+  return wavemaker;
+}
+
+}  // namespace
+
+MpsParameters operatorParameters(const Teuchos::ParameterList& c) {
+  MpsParameters p;
+  p.spacing = c.sublist("particles").get<double>("spacing");
+  p.density = c.sublist("physics").get<double>("density");
+  const auto& kernel = c.sublist("kernel");
+  p.numberDensityKernel = computeLatticeConstants(p.spacing, kernel.get<double>("number density radius") * p.spacing);
+  p.gradientKernel = computeLatticeConstants(p.spacing, kernel.get<double>("gradient radius") * p.spacing);
+  p.laplacianKernel = computeLatticeConstants(p.spacing, kernel.get<double>("laplacian radius") * p.spacing);
+  p.freeSurfaceThreshold = c.sublist("free surface").get<double>("threshold");
+  const auto& pressure = c.sublist("pressure");
+  p.clampNegativePressure = pressure.get<bool>("clamp negative");
+  p.cmpsMinimum = pressure.get<std::string>("cmps minimum") == "global" ? CmpsMinimum::Global : CmpsMinimum::Neighbourhood;
+  p.mixedSourceCoefficient = pressure.get<double>("mixed source coefficient");
+  p.artificialCompressibility = pressure.get<double>("artificial compressibility");
+  p.higherOrderLaplacianCoefficient = pressure.get<double>("higher-order laplacian coefficient");
+  p.correctionDeterminantFloor = pressure.get<double>("correction determinant floor");
+  p.surfaceAsymmetryThreshold = c.sublist("free surface").get<double>("asymmetry threshold");
+  p.thinFilmThreshold = c.sublist("free surface").get<double>("thin film threshold");
+  const auto& collision = c.sublist("collision");
+  p.collisionDistance = collision.get<double>("distance");
+  p.restitution = collision.get<double>("restitution");
+  p.stabilizationDistance = c.sublist("dynamic stabilization").get<double>("distance");
+  p.shiftingCoefficient = c.sublist("shifting").get<double>("coefficient");
+  p.shiftingLimit = c.sublist("shifting").get<double>("limit");
+  return p;
+}
+
+Method methodOfCase(const Teuchos::ParameterList& c) {
+  Method m = methodFromName(c.get<std::string>("method"));
+  const auto& s = c.sublist("scheme");
+  auto chosen = [&s](const char* key, auto apply) {
+    const std::string value = s.get<std::string>(key);
+    if (value != "method") apply(value);
+  };
+  chosen("source", [&](const std::string& v) { m.source = v == "MPS" ? SourceModel::MPS : SourceModel::HigherOrder; });
+  chosen("error compensation", [&](const std::string& v) { m.errorCompensation = v == "ECS"; });
+  chosen("laplacian", [&](const std::string& v) {
+    m.laplacian = v == "HL" ? LaplacianModel::HigherOrder : LaplacianModel::Standard;
+  });
+  chosen("gradient", [&](const std::string& v) {
+    m.gradient = v == "MPS" ? GradientModel::MPS : v == "CMPS" ? GradientModel::CMPS : GradientModel::Difference;
+  });
+  chosen("gradient correction", [&](const std::string& v) { m.gradientCorrection = v == "GC"; });
+  chosen("stabilizer", [&](const std::string& v) {
+    m.stabilizer = v == "collision" ? ParticleStabilizer::Collision
+                   : v == "DS"      ? ParticleStabilizer::Dynamic
+                                    : ParticleStabilizer::None;
+  });
+  chosen("surface detection", [&](const std::string& v) {
+    m.surfaceDetection = v == "asymmetry" ? SurfaceDetection::Asymmetry : SurfaceDetection::NumberDensity;
+  });
+  chosen("space potential", [&](const std::string& v) { m.spacePotential = v == "SPP"; });
+  chosen("shifting", [&](const std::string& v) { m.shifting = v == "optimized"; });
+  chosen("wall source", [&](const std::string& v) { m.wallDivergenceSource = v == "divergence"; });
+  // collision/enabled: false has always switched the collisions off; it still does.
+  if (m.stabilizer == ParticleStabilizer::Collision && !c.sublist("collision").get<bool>("enabled"))
+    m.stabilizer = ParticleStabilizer::None;
+  return m;
+}
+
+CaseGeometry readCaseGeometry(const Teuchos::ParameterList& c) {
+  CaseGeometry g;
+  g.path = std::string(caseRootName) + "/geometry";
+  g.spacing = c.sublist("particles").get<double>("spacing");
+  const auto& geometry = c.sublist("geometry");
+  const std::string root = std::string(caseRootName) + "/geometry/";
+  const auto& tank = sublistOrEmpty(geometry, "tank");
+  const bool tankEnabled = tank.get<bool>("enabled");
+  if (tankEnabled) {
+    const double x0 = tank.get<double>("x min"), x1 = tank.get<double>("x max");
+    const double y0 = tank.get<double>("y min"), top = y0 + tank.get<double>("height");
+    GeometryShape s;
+    s.kind = GeometryShape::Kind::Tank;
+    s.name = "tank";
+    s.path = root + "tank";
+    s.points = {{x0, top}, {x0, y0}, {x1, y0}, {x1, top}};
+    s.behindLeft = false;  // fluid on the left
+    s.wallLayers = tank.get<int>("wall layers");
+    s.dummyLayers = tank.get<int>("dummy layers");
+    g.shapes.push_back(s);
+    g.origin = {x0, y0};
+  } else if (geometry.isParameter("lattice origin")) {
+    const auto& o = geometry.get<Teuchos::Array<double>>("lattice origin");
+    if (o.size() >= 2) g.origin = {o[0], o[1]};
+  }
+  const auto& walls = sublistOrEmpty(geometry, "walls");
+  for (auto it = walls.begin(); it != walls.end(); ++it) {
+    const auto& w = walls.sublist(walls.name(it));
+    GeometryShape s;
+    s.kind = GeometryShape::Kind::Wall;
+    s.name = walls.name(it);
+    s.path = root + "walls/" + s.name;
+    s.points = pointsOf(w);
+    s.closed = w.get<bool>("closed");
+    s.behindLeft = w.get<std::string>("fluid side") == "right";
+    s.wallLayers = w.get<int>("wall layers");
+    s.dummyLayers = w.get<int>("dummy layers");
+    g.shapes.push_back(s);
+  }
+  const auto& obstacles = sublistOrEmpty(geometry, "obstacles");
+  for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
+    const auto& o = obstacles.sublist(obstacles.name(it));
+    GeometryShape s;
+    s.kind = GeometryShape::Kind::Obstacle;
+    s.name = obstacles.name(it);
+    s.path = root + "obstacles/" + s.name;
+    s.points = pointsOf(o);
+    s.closed = true;
+    s.behindLeft = s.points.size() >= 3 && polygonSignedArea(s.points) > 0.0;  // inside is behind
+    s.wallLayers = o.get<int>("wall layers");
+    s.dummyLayers = o.get<int>("dummy layers");
+    g.shapes.push_back(s);
+  }
+  const auto& boxes = sublistOrEmpty(geometry, "fluid");
+  for (auto it = boxes.begin(); it != boxes.end(); ++it) {
+    const auto& b = boxes.sublist(boxes.name(it));
+    FluidRegion r;
+    r.name = boxes.name(it);
+    r.path = root + "fluid/" + r.name;
+    r.box = true;
+    const double xa = b.get<double>("x min"), xb = b.get<double>("x max");
+    const double ya = b.get<double>("y min"), yb = b.get<double>("y max");
+    r.polygon = {{xa, ya}, {xb, ya}, {xb, yb}, {xa, yb}};
+    r.level = infinity;
+    g.fluids.push_back(r);
+  }
+  const auto& polygons = sublistOrEmpty(geometry, "fluid polygons");
+  for (auto it = polygons.begin(); it != polygons.end(); ++it) {
+    const auto& p = polygons.sublist(polygons.name(it));
+    FluidRegion r;
+    r.name = polygons.name(it);
+    r.path = root + "fluid polygons/" + r.name;
+    r.polygon = pointsOf(p);
+    r.level = p.get<double>("still water level");
+    g.fluids.push_back(r);
+  }
+  return g;
+}
+
+ParticleSet buildInitialParticles(const Teuchos::ParameterList& c) {
+  return makeParticleSet(generateParticles(readCaseGeometry(c)));
+}
+
+CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::string& source) {
+  CaseDescription d;
+  d.source = source;
+  d.validated = validateCaseKeys(caseList, source);
+  const Teuchos::ParameterList& c = d.validated;
+  d.method = methodOfCase(c);
+  d.parameters = operatorParameters(c);
+
+  d.time.fineWindow = readFineWindow(c, source);
+
+  // The geometry, read and checked once; its particles generated once.
+  checkPointLists(c, source);
+  d.geometry = readCaseGeometry(c);
+  try {
+    d.particles = checkAndGenerate(d.geometry);
+  } catch (const GeometryError& e) {
+    throw CaseError(source + ": " + e.what());
+  }
+  d.probes = chooseProbes(c, d.particles, source);
+  d.sensors = placeSensors(c, d.geometry, d.particles, source);
+
+  const auto& time = c.sublist("time");
+  d.time.end = time.get<double>("end");
+  d.time.dt = time.get<double>("dt");
+  d.time.courantControl = time.get<std::string>("step control") == "courant";
+  d.time.courantNumber = time.get<double>("courant number");
+
+  const auto& physics = c.sublist("physics");
+  d.physics.density = physics.get<double>("density");
+  d.physics.gravity = physics.get<double>("gravity");
+  d.physics.kinematicViscosity = physics.get<double>("kinematic viscosity");
+
+  const auto& solver = c.sublist("solver");
+  d.solver.belos = solver.sublist("Belos");
+  d.solver.mueLu = solver.sublist("MueLu");
+  d.solver.reuse.rebuildInterval = solver.get<int>("preconditioner rebuild interval");
+  d.solver.reuse.iterationGrowth = solver.get<double>("preconditioner rebuild growth");
+  d.solver.warmStart = solver.get<bool>("warm start");
+  d.solver.failurePolicy = solver.get<std::string>("failure policy");
+
+  const auto& distribution = c.sublist("distribution");
+  d.distribution.haloWidth =
+      d.parameters.largestRadius() + distribution.get<double>("halo skin") * d.parameters.spacing;
+  d.distribution.imbalanceThreshold = distribution.get<double>("imbalance threshold");
+  d.distribution.weights.fluid = distribution.get<double>("fluid weight");
+  d.distribution.weights.wall = distribution.get<double>("wall weight");
+  d.distribution.weights.dummy = distribution.get<double>("dummy weight");
+
+  const auto& output = c.sublist("output");
+  d.output.directory = output.get<std::string>("directory");
+  d.output.snapshotInterval = output.get<double>("snapshot interval");
+  d.output.probeInterval = output.get<double>("probe interval");
+  d.output.progressInterval = output.get<double>("progress interval");
+  d.output.stepLog = output.get<bool>("step log");
+
+  d.wavemaker = readWavemaker(c, d.particles, source);
+  return d;
+}
+
+Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source) {
+  return describeCase(caseList, source).validated;
+}
+
+}  // namespace trimps
