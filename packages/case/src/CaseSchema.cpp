@@ -106,14 +106,10 @@ KeySpec realList(std::string name, std::string def, std::string doc) {
   return makeKey(std::move(name), ValueType::RealList, std::move(def), std::move(doc));
 }
 
-SectionSpec buildSchema() {
-  SectionSpec root = section(caseRootName, "A TriMPS case.", true);
-  root.keys = {choice("method", "CMPS-HS",
-                      "MPS (MPS source + MPS gradient), CMPS (MPS source + CMPS gradient), CMPS-HS "
-                      "(higher-order source + CMPS gradient), each with the standard Laplacian and collisions, or "
-                      "enhanced (the later schemes together: see the scheme section and docs/methods.md)",
-                      {"MPS", "CMPS", "CMPS-HS", "enhanced"})};
+// The schema, one function per group of sections, in the order of the case-file reference.
 
+//! scheme: the method's components.
+SectionSpec schemeSection() {
   SectionSpec scheme = section(
       "scheme",
       "The components of the method. Each key's default, method, takes what the method sets; any other value "
@@ -157,7 +153,12 @@ SectionSpec buildSchema() {
              "(the HS velocity-divergence part only: a wall particle's number density measures how much of its "
              "neighbourhood is wall or dry, not compression; docs/dam_break.md)",
              {"method", "full", "divergence"})};
+  return scheme;
+}
 
+//! The operators' sections: physics, particles, kernel radii, free surface, collision, pressure,
+//! dynamic stabilization, shifting.
+std::vector<SectionSpec> operatorSections() {
   SectionSpec physics = section("physics", "Fluid properties and gravity.");
   physics.keys = {positive("density", "1000", "fluid density rho [kg/m^3]"),
                   real("gravity", "-9.81", "gravitational acceleration along y [m/s^2] (negative: downwards)"),
@@ -224,7 +225,11 @@ SectionSpec buildSchema() {
   shifting.keys = {positive("coefficient", "2.0",
                             "A of the diffusion coefficient D = A l0 |u| dt of the shift dr = -D grad(n / n0)"),
                    real("limit", "0.1", "largest shift in one step, x l0", 0.0, true, 1.0)};
+  return {physics, particles, kernel, surface, collision, pressure, stabilization, shifting};
+}
 
+//! time, with its fine window.
+SectionSpec timeSection() {
   SectionSpec time = section("time", "Time stepping.", true);
   time.keys = {positive("end", "", "simulated end time [s]"),
                choice("step control", "fixed", "fixed: dt every step; courant: dt = min(dt, C l0 / u_max, 0.25 l0^2/nu)",
@@ -244,7 +249,11 @@ SectionSpec buildSchema() {
       real("probe interval", "0.0", "probe and sensor rows inside the window [s]; 0: every step", 0.0),
       real("snapshot interval", "0.0", "HDF5 snapshots inside the window [s]; 0: as outside", 0.0)};
   time.sections = {fineWindow};
+  return time;
+}
 
+//! geometry: the tank, fluid blocks, wall polylines, obstacles, fluid polygons.
+SectionSpec geometrySection() {
   SectionSpec tank = section("tank",
                              "A rectangular tank open at the top: walls at x min, x max and y min. It is the wall "
                              "polyline (x min, y min + height) -> (x min, y min) -> (x max, y min) -> (x max, y min + "
@@ -297,7 +306,11 @@ SectionSpec buildSchema() {
                             "a corner of the particle lattice [x, y] [m] when the tank is disabled (with the tank "
                             "enabled the lattice starts at its x min, y min)")};
   geometry.sections = {tank, fluid, walls, obstacles, fluidPolygons};
+  return geometry;
+}
 
+//! What is measured: probes, pressure and force sensors, wave gauges, the surge front.
+std::vector<SectionSpec> measurementSections() {
   SectionSpec probes = section("probes", "Named probes: the particle nearest to (x, y) at t = 0, followed in time.", false,
                      SectionKind::Collection);
   probes.keys = {real("x", "", "x of the point [m]"), real("y", "", "y of the point [m]"),
@@ -339,7 +352,11 @@ SectionSpec buildSchema() {
                      "stretch that starts at the fluid's left end, and an uncovered gap of 2 l0 or more ends it, so "
                      "splash ahead of the front is ignored.");
   surgeFront.keys = {boolean("enabled", "false", "track the surge front")};
+  return {probes, pressureSensors, forceSensors, waveGauges, surgeFront};
+}
 
+//! wavemaker: the paddle.
+SectionSpec wavemakerSection() {
   SectionSpec wavemaker = section(
       "wavemaker",
       "A piston wavemaker: the tank's left wall above its floor moves as a paddle, forward of its rest position "
@@ -358,7 +375,11 @@ SectionSpec buildSchema() {
            "replaces theory where the waves are nonlinear or the numerical flume damps them",
            0.0),
       text("motion file", "none", "CSV of time [s], displacement [m] >= 0 towards the fluid (table)")};
+  return wavemaker;
+}
 
+//! How the run is carried out: output, solver, distribution.
+std::vector<SectionSpec> runSections() {
   SectionSpec output = section("output", "What is written, and how often.");
   output.keys = {text("directory", "output", "run directory (the command line's --output overrides it)"),
                  real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only",
@@ -410,11 +431,23 @@ SectionSpec buildSchema() {
       positive("fluid weight", "1.0", "load-balance weight of a fluid particle"),
       real("wall weight", "1.0", "load-balance weight of a wall particle", 0.0),
       real("dummy weight", "0.5", "load-balance weight of a dummy particle (no PPE row, no gradient)", 0.0)};
+  return {output, solver, distribution};
+}
 
-  root.sections = {scheme,    physics,   particles,        kernel,        surface,     collision,   pressure,
-                   stabilization, shifting,
-                   time,      geometry,         probes,        pressureSensors, forceSensors, waveGauges,
-                   surgeFront, wavemaker,       output,        solver,        distribution};
+SectionSpec buildSchema() {
+  SectionSpec root = section(caseRootName, "A TriMPS case.", true);
+  root.keys = {choice("method", "CMPS-HS",
+                      "MPS (MPS source + MPS gradient), CMPS (MPS source + CMPS gradient), CMPS-HS "
+                      "(higher-order source + CMPS gradient), each with the standard Laplacian and collisions, or "
+                      "enhanced (the later schemes together: see the scheme section and docs/methods.md)",
+                      {"MPS", "CMPS", "CMPS-HS", "enhanced"})};
+  root.sections.push_back(schemeSection());
+  for (auto& s : operatorSections()) root.sections.push_back(std::move(s));
+  root.sections.push_back(timeSection());
+  root.sections.push_back(geometrySection());
+  for (auto& s : measurementSections()) root.sections.push_back(std::move(s));
+  root.sections.push_back(wavemakerSection());
+  for (auto& s : runSections()) root.sections.push_back(std::move(s));
   return root;
 }
 

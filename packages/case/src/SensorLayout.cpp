@@ -55,6 +55,76 @@ const WallFace& faceUnder(const std::vector<WallFace>& faces, double x, double y
   throw CaseError(msg.str());
 }
 
+//! A pressure sensor: within l0/2 of a wall face, radius at least l0; its raw column's particle is
+//! the nearest wall particle (ties: the lowest id).
+PressureSensor placePressureSensor(const std::string& name, const Teuchos::ParameterList& item, const std::string& path,
+                                    const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial,
+                                    double l0, const std::string& source) {
+  PressureSensor s{name, item.get<double>("x"), item.get<double>("y"), item.get<double>("radius"), -1, ""};
+  if (s.radius < l0 * (1.0 - 1.0e-9)) {
+    std::ostringstream msg;
+    msg << source << ": " << path << "/radius: " << s.radius << " m is smaller than the spacing " << l0
+        << " m: the average would hold at most the nearest particle";
+    throw CaseError(msg.str());
+  }
+  s.face = faceUnder(faces, s.x, s.y, l0, source, path).name;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < initial.size(); ++i) {
+    if (initial[i].kind != ParticleKind::Wall) continue;
+    const double d = std::hypot(initial[i].x - s.x, initial[i].y - s.y);
+    if (d < best - 1.0e-12 * l0 || (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < s.wallParticle)) {
+      best = d;
+      s.wallParticle = static_cast<long long>(i);
+    }
+  }
+  return s;
+}
+
+//! A force sensor: both ends on one wall face; the surface-layer wall particles it sums.
+ForceSensor placeForceSensor(const std::string& name, const Teuchos::ParameterList& item, const std::string& path,
+                              const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial,
+                              double l0, const std::string& source) {
+  ForceSensor s{name, item.get<double>("x0"), item.get<double>("y0"), item.get<double>("x1"),
+                item.get<double>("y1"), "", {}};
+  const WallFace& nearFirst = faceUnder(faces, s.x0, s.y0, l0, source, path + " (first end)");
+  const WallFace& nearSecond = faceUnder(faces, s.x1, s.y1, l0, source, path + " (second end)");
+  // An end at a corner is on two faces: take the face both ends lie on.
+  const WallFace* common = nullptr;
+  for (const auto& f : faces) {
+    const double tolerance = 0.5 * l0 * (1.0 + 1.0e-9);
+    if (locate(f, s.x0, s.y0).distance <= tolerance && locate(f, s.x1, s.y1).distance <= tolerance) {
+      common = &f;
+      break;
+    }
+  }
+  if (common == nullptr) {
+    throw CaseError(source + ": " + path + ": the ends lie on different wall faces (" + nearFirst.name + " and " +
+                    nearSecond.name + "); a force sensor covers a segment of one face");
+  }
+  const WallFace& first = *common;
+  s.face = first.name;
+  const double a = locate(first, s.x0, s.y0).along, b = locate(first, s.x1, s.y1).along;
+  const double from = std::min(a, b), to = std::max(a, b);
+  // The surface layer: wall particles within l0 behind the face (l0/2 behind on a horizontal or
+  // vertical face: one per l0) whose projection lies on the segment. On a slope they form a
+  // staircase whose count per length depends on how the lattice meets the line (at 45 degrees two
+  // diagonal rows, one particle per 0.71 l0), so the force is their mean pressure times the length.
+  for (size_t i = 0; i < initial.size(); ++i) {
+    if (initial[i].kind != ParticleKind::Wall) continue;
+    const FacePosition p = locate(first, initial[i].x, initial[i].y);
+    const double length = std::hypot(first.bx - first.ax, first.by - first.ay);
+    if (p.behind < -1.0e-9 * l0 || p.behind >= l0 * (1.0 - 1.0e-9)) continue;
+    if (p.along < 0.0 || p.along > length || p.along < from || p.along > to) continue;
+    s.wallParticles.push_back(static_cast<long long>(i));
+  }
+  if (s.wallParticles.empty()) {
+    throw CaseError(source + ": " + path + ": the segment covers no wall particle (it is shorter than l0)");
+  }
+  std::sort(s.wallParticles.begin(), s.wallParticles.end());
+  s.lengthPerParticle = std::hypot(s.x1 - s.x0, s.y1 - s.y0) / static_cast<double>(s.wallParticles.size());
+  return s;
+}
+
 }  // namespace
 
 std::vector<WallFace> wallFaces(const CaseGeometry& geometry) {
@@ -95,23 +165,7 @@ SensorLayout placeSensors(const Teuchos::ParameterList& c, const CaseGeometry& g
   for (auto it = pressure.begin(); it != pressure.end(); ++it) {
     const auto& item = pressure.sublist(pressure.name(it));
     const std::string path = root + "/pressure sensors/" + pressure.name(it);
-    PressureSensor s{pressure.name(it), item.get<double>("x"), item.get<double>("y"), item.get<double>("radius"), -1, ""};
-    if (s.radius < l0 * (1.0 - 1.0e-9)) {
-      std::ostringstream msg;
-      msg << source << ": " << path << "/radius: " << s.radius << " m is smaller than the spacing " << l0
-          << " m: the average would hold at most the nearest particle";
-      throw CaseError(msg.str());
-    }
-    s.face = faceUnder(faces, s.x, s.y, l0, source, path).name;
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < initial.size(); ++i) {
-      if (initial[i].kind != ParticleKind::Wall) continue;
-      const double d = std::hypot(initial[i].x - s.x, initial[i].y - s.y);
-      if (d < best - 1.0e-12 * l0 || (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < s.wallParticle)) {
-        best = d;
-        s.wallParticle = static_cast<long long>(i);
-      }
-    }
+    const PressureSensor s = placePressureSensor(pressure.name(it), item, path, faces, initial, l0, source);
     layout.pressure.push_back(s);
     layout.columns.push_back(s.name + " raw");
     layout.columns.push_back(s.name + " average");
@@ -121,44 +175,7 @@ SensorLayout placeSensors(const Teuchos::ParameterList& c, const CaseGeometry& g
   for (auto it = force.begin(); it != force.end(); ++it) {
     const auto& item = force.sublist(force.name(it));
     const std::string path = root + "/force sensors/" + force.name(it);
-    ForceSensor s{force.name(it), item.get<double>("x0"), item.get<double>("y0"), item.get<double>("x1"),
-                  item.get<double>("y1"), "", {}};
-    const WallFace& nearFirst = faceUnder(faces, s.x0, s.y0, l0, source, path + " (first end)");
-    const WallFace& nearSecond = faceUnder(faces, s.x1, s.y1, l0, source, path + " (second end)");
-    // An end at a corner is on two faces: take the face both ends lie on.
-    const WallFace* common = nullptr;
-    for (const auto& f : faces) {
-      const double tolerance = 0.5 * l0 * (1.0 + 1.0e-9);
-      if (locate(f, s.x0, s.y0).distance <= tolerance && locate(f, s.x1, s.y1).distance <= tolerance) {
-        common = &f;
-        break;
-      }
-    }
-    if (common == nullptr) {
-      throw CaseError(source + ": " + path + ": the ends lie on different wall faces (" + nearFirst.name + " and " +
-                      nearSecond.name + "); a force sensor covers a segment of one face");
-    }
-    const WallFace& first = *common;
-    s.face = first.name;
-    const double a = locate(first, s.x0, s.y0).along, b = locate(first, s.x1, s.y1).along;
-    const double from = std::min(a, b), to = std::max(a, b);
-    // The surface layer: wall particles within l0 behind the face (l0/2 behind on a horizontal or
-    // vertical face: one per l0) whose projection lies on the segment. On a slope they form a
-    // staircase whose count per length depends on how the lattice meets the line (at 45 degrees two
-    // diagonal rows, one particle per 0.71 l0), so the force is their mean pressure times the length.
-    for (size_t i = 0; i < initial.size(); ++i) {
-      if (initial[i].kind != ParticleKind::Wall) continue;
-      const FacePosition p = locate(first, initial[i].x, initial[i].y);
-      const double length = std::hypot(first.bx - first.ax, first.by - first.ay);
-      if (p.behind < -1.0e-9 * l0 || p.behind >= l0 * (1.0 - 1.0e-9)) continue;
-      if (p.along < 0.0 || p.along > length || p.along < from || p.along > to) continue;
-      s.wallParticles.push_back(static_cast<long long>(i));
-    }
-    if (s.wallParticles.empty()) {
-      throw CaseError(source + ": " + path + ": the segment covers no wall particle (it is shorter than l0)");
-    }
-    std::sort(s.wallParticles.begin(), s.wallParticles.end());
-    s.lengthPerParticle = std::hypot(s.x1 - s.x0, s.y1 - s.y0) / static_cast<double>(s.wallParticles.size());
+    const ForceSensor s = placeForceSensor(force.name(it), item, path, faces, initial, l0, source);
     layout.force.push_back(s);
     layout.columns.push_back(s.name);
   }

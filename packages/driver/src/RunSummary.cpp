@@ -18,6 +18,92 @@ const char* statusName(RunStatus s) {
   }
 }
 
+// The scheme's components by their case-file names.
+Json schemeSummary(const Method& m) {
+  const char* gradient = m.gradient == GradientModel::MPS ? "MPS" : m.gradient == GradientModel::CMPS ? "CMPS" : "difference";
+  const char* stabilizer = m.stabilizer == ParticleStabilizer::Collision ? "collision"
+                           : m.stabilizer == ParticleStabilizer::Dynamic ? "DS"
+                                                                         : "none";
+  return Json{{"source", m.source == SourceModel::MPS ? "MPS" : "HS"},
+              {"error compensation", m.errorCompensation ? "ECS" : "none"},
+              {"laplacian", m.laplacian == LaplacianModel::HigherOrder ? "HL" : "standard"},
+              {"gradient", gradient},
+              {"gradient correction", m.gradientCorrection ? "GC" : "none"},
+              {"stabilizer", stabilizer},
+              {"surface detection", m.surfaceDetection == SurfaceDetection::Asymmetry ? "asymmetry" : "number density"},
+              {"space potential", m.spacePotential ? "SPP" : "none"},
+              {"shifting", m.shifting ? "optimized" : "none"},
+              {"wall source", m.wallDivergenceSource ? "divergence" : "full"}};
+}
+
+Json optionsSummary(const MpsParameters& p, const Method& m, const TimeSettings& time) {
+  return Json{{"spacing", p.spacing},
+              {"density", p.density},
+              {"number density radius", p.numberDensityKernel.radius},
+              {"gradient radius", p.gradientKernel.radius},
+              {"laplacian radius", p.laplacianKernel.radius},
+              {"n0 (number density)", p.numberDensityKernel.numberDensity},
+              {"n0 (laplacian)", p.laplacianKernel.numberDensity},
+              {"lambda (laplacian)", p.laplacianKernel.lambda},
+              {"clamp negative pressure", p.clampNegativePressure},
+              {"mixed source coefficient", p.mixedSourceCoefficient},
+              {"artificial compressibility", p.artificialCompressibility},
+              {"collision", m.stabilizer == ParticleStabilizer::Collision},
+              {"step control", time.courantControl ? "courant" : "fixed"}};
+}
+
+Json phaseSummary(const PhaseTimes& t) {
+  return Json{{"distribution", t.distribution},     {"neighbor search", t.neighborSearch},
+              {"operators", t.operators},           {"matrix assembly", t.assembly},
+              {"preconditioner setup", t.preconditionerSetup}, {"solve", t.solve},
+              {"output", t.output}};
+}
+
+Json probesSummary(const std::vector<Probe>& probes) {
+  Json list = Json::array();
+  for (const auto& p : probes) {
+    list.push_back(Json{{"name", p.name}, {"x", p.x}, {"y", p.y}, {"particle id", p.globalId},
+                        {"distance", p.distance}, {"particle x", p.particleX}, {"particle y", p.particleY}});
+  }
+  return list;
+}
+
+// What each sensor was attached to.
+Json sensorsSummary(const Sensors& sensors) {
+  Json list = Json::array();
+  for (const auto& p : sensors.pressureSensors()) {
+    list.push_back(Json{{"name", p.name}, {"type", "pressure"}, {"x", p.x}, {"y", p.y}, {"radius", p.radius},
+                        {"face", p.face}, {"raw particle id", p.wallParticle}});
+  }
+  for (const auto& f : sensors.forceSensors()) {
+    list.push_back(Json{{"name", f.name}, {"type", "force"}, {"face", f.face},
+                        {"wall particles", static_cast<long long>(f.wallParticles.size())}});
+  }
+  for (const auto& g : sensors.waveGauges()) {
+    Json gauge{{"name", g.name}, {"type", "wave gauge"}, {"x", g.x}, {"measure", g.volume ? "volume" : "top"}};
+    if (g.volume) gauge["floor"] = g.floor;
+    list.push_back(gauge);
+  }
+  if (sensors.tracksSurgeFront()) list.push_back(Json{{"name", "surge front"}, {"type", "surge front"}});
+  return list;
+}
+
+Json wavemakerSummary(const WavemakerSettings& w) {
+  Json wavemaker = Json::object();
+  if (!w.enabled) return wavemaker;
+  wavemaker["motion"] = w.motion;
+  wavemaker["paddle particles"] = static_cast<long long>(w.paddleIds.size());
+  const RegularWaveDesign& d = w.design;
+  if (d.period > 0.0) {
+    wavemaker.update(Json{{"height", d.height}, {"period", d.period}, {"depth", d.depth},
+                          {"wavelength", d.wavelength}, {"kh", d.kh}, {"height over stroke", d.heightOverStroke},
+                          {"first-order stroke", d.stroke}, {"stroke", w.stroke}, {"steepness", d.steepness},
+                          {"steepness limit", d.steepnessLimit}, {"ursell number", d.ursell},
+                          {"breaks", d.breaks()}});
+  }
+  return wavemaker;
+}
+
 }  // namespace
 
 void Simulation::writeSummary() const {
@@ -27,163 +113,51 @@ void Simulation::writeSummary() const {
   const long long ghostBuildBytes = globalMaximum(*comm_, volume.ghostBuild);
   const long long haloRefreshBytes = globalMaximum(*comm_, volume.haloRefresh);
   if (comm_->getRank() != 0) return;
-  const PhaseTimes& phases = stepper_->phaseTimes();
-  Json particles = Json::object();
-  particles["fluid"] = counts_.fluid;
-  particles["wall"] = counts_.wall;
-  particles["dummy"] = counts_.dummy;
-  particles["total"] = counts_.total();
-  const double steps = static_cast<double>(std::max<long long>(statistics_.steps, 1));
-  Json ppe = Json::object();
-  ppe["unknowns"] = counts_.fluid + counts_.wall;
-  ppe["iterations mean"] = static_cast<double>(statistics_.ppeIterationsTotal) / steps;
-  ppe["iterations max"] = statistics_.ppeIterationsMax;
-  ppe["preconditioner setups"] = statistics_.preconditionerSetups;
-  ppe["failures"] = statistics_.ppeFailures;
-  ppe["tolerance"] = solver_->tolerance();
-  ppe["worst relative residual"] = statistics_.worstRelativeResidual;
-  ppe["failure policy"] = case_.solver.failurePolicy;
-  Json phaseSeconds = Json::object();
-  phaseSeconds["distribution"] = phases.distribution;
-  phaseSeconds["neighbor search"] = phases.neighborSearch;
-  phaseSeconds["operators"] = phases.operators;
-  phaseSeconds["matrix assembly"] = phases.assembly;
-  phaseSeconds["preconditioner setup"] = phases.preconditionerSetup;
-  phaseSeconds["solve"] = phases.solve;
-  phaseSeconds["output"] = phases.output;
-  Json options = Json::object();
-  options["spacing"] = case_.parameters.spacing;
-  options["density"] = case_.parameters.density;
-  options["number density radius"] = case_.parameters.numberDensityKernel.radius;
-  options["gradient radius"] = case_.parameters.gradientKernel.radius;
-  options["laplacian radius"] = case_.parameters.laplacianKernel.radius;
-  options["n0 (number density)"] = case_.parameters.numberDensityKernel.numberDensity;
-  options["n0 (laplacian)"] = case_.parameters.laplacianKernel.numberDensity;
-  options["lambda (laplacian)"] = case_.parameters.laplacianKernel.lambda;
-  options["clamp negative pressure"] = case_.parameters.clampNegativePressure;
-  options["mixed source coefficient"] = case_.parameters.mixedSourceCoefficient;
-  options["artificial compressibility"] = case_.parameters.artificialCompressibility;
-  options["collision"] = case_.method.stabilizer == ParticleStabilizer::Collision;
-  options["step control"] = (case_.time.courantControl ? "courant" : "fixed");
+  const RunStatistics& s = statistics_;
+  const double steps = static_cast<double>(std::max<long long>(s.steps, 1));
+  const Json particles{{"fluid", counts_.fluid}, {"wall", counts_.wall}, {"dummy", counts_.dummy},
+                       {"total", counts_.total()}};
+  const Json ppe{{"unknowns", counts_.fluid + counts_.wall},
+                 {"iterations mean", static_cast<double>(s.ppeIterationsTotal) / steps},
+                 {"iterations max", s.ppeIterationsMax},
+                 {"preconditioner setups", s.preconditionerSetups},
+                 {"failures", s.ppeFailures},
+                 {"tolerance", solver_->tolerance()},
+                 {"worst relative residual", s.worstRelativeResidual},
+                 {"failure policy", case_.solver.failurePolicy}};
   const auto& d = distributed_->options();
-  Json distribution = Json::object();
-  distribution["ranks"] = comm_->getSize();
-  distribution["halo width"] = d.haloWidth;
-  distribution["imbalance threshold"] = d.imbalanceThreshold;
-  distribution["load imbalance initial"] = statistics_.initialImbalance;
-  distribution["load imbalance max"] = statistics_.maxImbalance;
-  distribution["load imbalance final"] = statistics_.finalImbalance;
-  distribution["rebalances"] = statistics_.rebalances;
-  distribution["migrated particles"] = statistics_.migratedParticles;
-  distribution["ghost particles mean"] = statistics_.ghostParticlesTotal / steps;
-  Json bytesSent = Json::object();
-  bytesSent["migration"] = static_cast<double>(migrationBytes) / steps;
-  bytesSent["ghost build"] = static_cast<double>(ghostBuildBytes) / steps;
-  bytesSent["ghost refresh"] = static_cast<double>(haloRefreshBytes) / steps;
-  distribution["bytes sent per step, largest rank"] = bytesSent;
-  Json probes = Json::array();
-  for (const auto& p : case_.probes) {
-    Json probe = Json::object();
-    probe["name"] = p.name;
-    probe["x"] = p.x;
-    probe["y"] = p.y;
-    probe["particle id"] = p.globalId;
-    probe["distance"] = p.distance;
-    probe["particle x"] = p.particleX;
-    probe["particle y"] = p.particleY;
-    probes.push_back(probe);
-  }
-  Json sensors = Json::array();
-  for (const auto& p : sensors_.pressureSensors()) {
-    Json sensor = Json::object();
-    sensor["name"] = p.name;
-    sensor["type"] = "pressure";
-    sensor["x"] = p.x;
-    sensor["y"] = p.y;
-    sensor["radius"] = p.radius;
-    sensor["face"] = p.face;
-    sensor["raw particle id"] = p.wallParticle;
-    sensors.push_back(sensor);
-  }
-  for (const auto& f : sensors_.forceSensors()) {
-    Json sensor = Json::object();
-    sensor["name"] = f.name;
-    sensor["type"] = "force";
-    sensor["face"] = f.face;
-    sensor["wall particles"] = static_cast<long long>(f.wallParticles.size());
-    sensors.push_back(sensor);
-  }
-  for (const auto& g : sensors_.waveGauges()) {
-    Json gauge = Json::object();
-    gauge["name"] = g.name;
-    gauge["type"] = "wave gauge";
-    gauge["x"] = g.x;
-    gauge["measure"] = g.volume ? "volume" : "top";
-    if (g.volume) gauge["floor"] = g.floor;
-    sensors.push_back(gauge);
-  }
-  if (sensors_.tracksSurgeFront()) {
-    Json surgeFront = Json::object();
-    surgeFront["name"] = "surge front";
-    surgeFront["type"] = "surge front";
-    sensors.push_back(surgeFront);
-  }
-  Json wavemaker = Json::object();
-  if (case_.wavemaker.enabled) {
-    const auto& d = case_.wavemaker.design;
-    wavemaker["motion"] = case_.wavemaker.motion;
-    wavemaker["paddle particles"] = static_cast<long long>(case_.wavemaker.paddleIds.size());
-    if (d.period > 0.0) {
-      wavemaker["height"] = d.height;
-      wavemaker["period"] = d.period;
-      wavemaker["depth"] = d.depth;
-      wavemaker["wavelength"] = d.wavelength;
-      wavemaker["kh"] = d.kh;
-      wavemaker["height over stroke"] = d.heightOverStroke;
-      wavemaker["first-order stroke"] = d.stroke;
-      wavemaker["stroke"] = case_.wavemaker.stroke;
-      wavemaker["steepness"] = d.steepness;
-      wavemaker["steepness limit"] = d.steepnessLimit;
-      wavemaker["ursell number"] = d.ursell;
-      wavemaker["breaks"] = d.breaks();
-    }
-  }
-  Json scheme = Json::object();
-  scheme["source"] = case_.method.source == SourceModel::MPS ? "MPS" : "HS";
-  scheme["error compensation"] = case_.method.errorCompensation ? "ECS" : "none";
-  scheme["laplacian"] = case_.method.laplacian == LaplacianModel::HigherOrder ? "HL" : "standard";
-  scheme["gradient"] = case_.method.gradient == GradientModel::MPS    ? "MPS"
-                       : case_.method.gradient == GradientModel::CMPS ? "CMPS"
-                                                                 : "difference";
-  scheme["gradient correction"] = case_.method.gradientCorrection ? "GC" : "none";
-  scheme["stabilizer"] = case_.method.stabilizer == ParticleStabilizer::Collision ? "collision"
-                         : case_.method.stabilizer == ParticleStabilizer::Dynamic ? "DS"
-                                                                             : "none";
-  scheme["surface detection"] =
-      case_.method.surfaceDetection == SurfaceDetection::Asymmetry ? "asymmetry" : "number density";
-  scheme["space potential"] = case_.method.spacePotential ? "SPP" : "none";
-  scheme["shifting"] = case_.method.shifting ? "optimized" : "none";
-  scheme["wall source"] = case_.method.wallDivergenceSource ? "divergence" : "full";
-  Json summary = Json::object();
-  summary["case"] = case_.source;
-  summary["method"] = case_.method.name;
-  summary["scheme"] = scheme;
-  summary["status"] = statusName(statistics_.status);
-  summary["failure"] = statistics_.failure;
-  summary["ranks"] = comm_->getSize();
-  summary["distribution"] = distribution;
-  summary["particles"] = particles;
-  summary["steps"] = statistics_.steps;
-  summary["simulated time"] = statistics_.simulatedTime;
-  summary["wall time"] = statistics_.wallSeconds;
-  summary["max courant number"] = statistics_.maxCourantNumber;
-  summary["isolated particle steps"] = statistics_.isolatedParticleSteps;
-  summary["ppe"] = ppe;
-  summary["phase seconds"] = phaseSeconds;
-  summary["options"] = options;
-  summary["probes"] = probes;
-  summary["sensors"] = sensors;
-  summary["wavemaker"] = wavemaker;
+  const Json bytesSent{{"migration", static_cast<double>(migrationBytes) / steps},
+                       {"ghost build", static_cast<double>(ghostBuildBytes) / steps},
+                       {"ghost refresh", static_cast<double>(haloRefreshBytes) / steps}};
+  const Json distribution{{"ranks", comm_->getSize()},
+                          {"halo width", d.haloWidth},
+                          {"imbalance threshold", d.imbalanceThreshold},
+                          {"load imbalance initial", s.initialImbalance},
+                          {"load imbalance max", s.maxImbalance},
+                          {"load imbalance final", s.finalImbalance},
+                          {"rebalances", s.rebalances},
+                          {"migrated particles", s.migratedParticles},
+                          {"ghost particles mean", s.ghostParticlesTotal / steps},
+                          {"bytes sent per step, largest rank", bytesSent}};
+  const Json summary{{"case", case_.source},
+                     {"method", case_.method.name},
+                     {"scheme", schemeSummary(case_.method)},
+                     {"status", statusName(s.status)},
+                     {"failure", s.failure},
+                     {"ranks", comm_->getSize()},
+                     {"distribution", distribution},
+                     {"particles", particles},
+                     {"steps", s.steps},
+                     {"simulated time", s.simulatedTime},
+                     {"wall time", s.wallSeconds},
+                     {"max courant number", s.maxCourantNumber},
+                     {"isolated particle steps", s.isolatedParticleSteps},
+                     {"ppe", ppe},
+                     {"phase seconds", phaseSummary(stepper_->phaseTimes())},
+                     {"options", optionsSummary(case_.parameters, case_.method, case_.time)},
+                     {"probes", probesSummary(case_.probes)},
+                     {"sensors", sensorsSummary(sensors_)},
+                     {"wavemaker", wavemakerSummary(case_.wavemaker)}};
   writeJsonFile(outputDirectory_ + "/summary.json", summary);
 }
 

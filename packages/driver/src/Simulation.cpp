@@ -51,6 +51,51 @@ double nextOutputTime(double time, double interval, double dt) {
   return next;
 }
 
+// The run's CSV files (probes.csv, sensors.csv, steps.csv), all rank 0's: elsewhere they stay empty.
+struct RunFiles {
+  std::unique_ptr<ProbeWriter> probes, sensors, steps;
+
+  void open(const std::string& directory, const std::vector<Probe>& probeList, const Sensors& sensorList,
+            bool logSteps) {
+    std::filesystem::create_directories(directory);
+    std::vector<std::string> names;
+    for (const auto& p : probeList) names.push_back(p.name);
+    probes = std::make_unique<ProbeWriter>(directory + "/probes.csv", names);
+    if (!sensorList.empty()) sensors = std::make_unique<ProbeWriter>(directory + "/sensors.csv", sensorList.columnNames());
+    if (logSteps) {
+      steps = std::make_unique<ProbeWriter>(
+          directory + "/steps.csv",
+          std::vector<std::string>{"step", "dt", "ppe iterations", "ppe relative residual", "surface particles",
+                                   "collisions", "isolated particles", "migrated particles", "ghost particles",
+                                   "load imbalance", "rebalanced", "shifted particles", "largest shift",
+                                   "kinetic energy", "potential energy"},
+          100);
+    }
+  }
+
+  // The step's row, and the probe and sensor rows when probeRow.
+  void record(double time, long long step, const StepReport& r, bool probeRow, const std::vector<double>& probeValues,
+              const std::vector<double>& sensorValues) {
+    if (steps) {
+      steps->record(time, {static_cast<double>(step), r.dt, static_cast<double>(r.solve.iterations),
+                           r.solve.relativeResidual, static_cast<double>(r.freeSurfaceParticles),
+                           static_cast<double>(r.stabilizedPairs), static_cast<double>(r.assembly.isolatedParticles),
+                           static_cast<double>(r.distribution.migrated), static_cast<double>(r.distribution.ghosts),
+                           r.distribution.imbalance, r.distribution.rebalanced ? 1.0 : 0.0,
+                           static_cast<double>(r.shiftedParticles), r.largestShift, r.kineticEnergy,
+                           r.potentialEnergy});
+    }
+    if (probes && probeRow) probes->record(time, probeValues);
+    if (sensors && probeRow) sensors->record(time, sensorValues);
+  }
+
+  void flush() {
+    if (probes) probes->flush();
+    if (steps) steps->flush();
+    if (sensors) sensors->flush();
+  }
+};
+
 }  // namespace
 
 Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm,
@@ -193,32 +238,15 @@ RunStatus Simulation::run() {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
 
   std::unique_ptr<SnapshotWriter> snapshots;
-  std::unique_ptr<ProbeWriter> probeFile;
-  std::unique_ptr<ProbeWriter> stepLog;
-  std::unique_ptr<ProbeWriter> sensorFile;
-  const bool logSteps = case_.output.stepLog;
+  RunFiles files;
   auto writeSnapshot = [&] {
     const double t0 = wall();
     snapshots->write(distributed_->ownedInGlobalIdOrder(), time_);
     stepper_->phaseTimes().output += wall() - t0;
   };
-  // The directory and the probe file are rank 0's; a failure there is raised on every rank.
+  // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
   agreeOnFailure(*comm_, [&] {
-    if (!writer) return;
-    std::filesystem::create_directories(outputDirectory_);
-    std::vector<std::string> names;
-    for (const auto& p : case_.probes) names.push_back(p.name);
-    probeFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/probes.csv", names);
-    if (!sensors_.empty()) sensorFile = std::make_unique<ProbeWriter>(outputDirectory_ + "/sensors.csv", sensors_.columnNames());
-    if (logSteps) {
-      stepLog = std::make_unique<ProbeWriter>(
-          outputDirectory_ + "/steps.csv",
-          std::vector<std::string>{"step", "dt", "ppe iterations", "ppe relative residual", "surface particles",
-                                   "collisions", "isolated particles", "migrated particles", "ghost particles",
-                                   "load imbalance", "rebalanced", "shifted particles", "largest shift",
-                                   "kinetic energy", "potential energy"},
-          100);
-    }
+    if (writer) files.open(outputDirectory_, case_.probes, sensors_, case_.output.stepLog);
   });
   snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
   stepper_->updateNumberDensity();
@@ -250,20 +278,7 @@ RunStatus Simulation::run() {
         nextProbe = nextOutputTime(time_, probeInterval, report.dt);
       }
       // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
-      agreeOnFailure(*comm_, [&] {
-        if (stepLog) {
-          stepLog->record(time_, {static_cast<double>(statistics_.steps), report.dt,
-                                  static_cast<double>(report.solve.iterations), report.solve.relativeResidual,
-                                  static_cast<double>(report.freeSurfaceParticles), static_cast<double>(report.stabilizedPairs),
-                                  static_cast<double>(report.assembly.isolatedParticles),
-                                  static_cast<double>(report.distribution.migrated),
-                                  static_cast<double>(report.distribution.ghosts), report.distribution.imbalance,
-                                  report.distribution.rebalanced ? 1.0 : 0.0, static_cast<double>(report.shiftedParticles),
-                                  report.largestShift, report.kineticEnergy, report.potentialEnergy});
-        }
-        if (writer && probeRow) probeFile->record(time_, probeValues);
-        if (sensorFile && probeRow) sensorFile->record(time_, sensorValues);
-      });
+      agreeOnFailure(*comm_, [&] { files.record(time_, statistics_.steps, report, probeRow, probeValues, sensorValues); });
       stepper_->phaseTimes().output += wall() - t0;
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
       if (reached(time_, nextSnapshot, report.dt) || last) {
@@ -285,11 +300,7 @@ RunStatus Simulation::run() {
   }
   statistics_.wallSeconds = wall();
   try {
-    agreeOnFailure(*comm_, [&] {
-      if (probeFile) probeFile->flush();
-      if (stepLog) stepLog->flush();
-      if (sensorFile) sensorFile->flush();
-    });
+    agreeOnFailure(*comm_, [&] { files.flush(); });
   } catch (const std::exception& e) {
     if (writer) std::cerr << "trimps: could not write the probes: " << e.what() << "\n";
     if (statistics_.failure.empty()) statistics_.failure = e.what();

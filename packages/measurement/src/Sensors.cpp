@@ -21,6 +21,47 @@ int ownedIndex(const GlobalIdView::HostMirror& ids, int numOwned, long long id) 
   return (at != end && *at == id) ? static_cast<int>(at - begin) : -1;
 }
 
+//! The surge front: the right end of the fluid body that starts at the fluid's left end (collective).
+template <class Positions, class Kinds>
+double surgeFront(const Positions& position, const Kinds& kind, int n, double l0, double xMin, double xMax,
+                  const Comm& comm) {
+  // Each fluid particle covers [x - l0/2, x + l0/2]; the body is the covered stretch that starts at
+  // the fluid's left end and ends at the first gap of 2 l0 or more. The cover is kept on bins of
+  // l0/8 (one reduction over ranks); with l0-wide bins a tip particle a steady 2.1 l0 ahead of the
+  // next flickered in and out of the body with where the bin edges fell, a front that jumped back
+  // by two spacings from one row to the next.
+  constexpr int binsPerSpacing = 8;
+  const double width = l0 / binsPerSpacing;
+  const int bins = std::max(1, static_cast<int>(std::ceil((xMax - xMin) / width)));
+  std::vector<int> occupied(bins, 0), occupiedAll(bins, 0);
+  auto binOf = [&](double x) { return std::min(bins - 1, std::max(0, static_cast<int>(std::floor((x - xMin) / width)))); };
+  for (int j = 0; j < n; ++j) {
+    if (!isFluid(kind(j)) || !std::isfinite(position(j, 0))) continue;
+    const int from = binOf(position(j, 0) - 0.5 * l0), to = binOf(position(j, 0) + 0.5 * l0);
+    for (int b = from; b < to; ++b) occupied[b] = 1;   // [from, to): the l0 the particle covers
+    occupied[binOf(position(j, 0))] = 1;
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, bins, occupied.data(), occupiedAll.data());
+  int first = 0;
+  while (first < bins && !occupiedAll[first]) ++first;
+  int last = first, gap = 0;
+  for (int b = first; b < bins; ++b) {
+    if (occupiedAll[b]) {
+      last = b;
+      gap = 0;
+    } else if (++gap >= 2 * binsPerSpacing) {
+      break;
+    }
+  }
+  double edge = -std::numeric_limits<double>::infinity(), edgeAll = edge;
+  for (int j = 0; j < n; ++j) {
+    if (isFluid(kind(j)) && std::isfinite(position(j, 0)) && binOf(position(j, 0)) <= last)
+      edge = std::max(edge, position(j, 0) + 0.5 * l0);
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, edge, Teuchos::outArg(edgeAll));
+  return first < bins && std::isfinite(edgeAll) ? edgeAll : notANumber;
+}
+
 }  // namespace
 
 std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& comm) const {
@@ -96,43 +137,7 @@ std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& 
     }
   }
 
-  if (layout_.surgeFront) {
-    // Each fluid particle covers [x - l0/2, x + l0/2]; the body is the covered stretch that starts at
-    // the fluid's left end and ends at the first gap of 2 l0 or more. The cover is kept on bins of
-    // l0/8 (one reduction over ranks); with l0-wide bins a tip particle a steady 2.1 l0 ahead of the
-    // next flickered in and out of the body with where the bin edges fell, a front that jumped back
-    // by two spacings from one row to the next.
-    constexpr int binsPerSpacing = 8;
-    const double width = l0 / binsPerSpacing;
-    const int bins = std::max(1, static_cast<int>(std::ceil((layout_.xMax - layout_.xMin) / width)));
-    std::vector<int> occupied(bins, 0), occupiedAll(bins, 0);
-    auto binOf = [&](double x) { return std::min(bins - 1, std::max(0, static_cast<int>(std::floor((x - layout_.xMin) / width)))); };
-    for (int j = 0; j < n; ++j) {
-      if (!isFluid(kind(j)) || !std::isfinite(position(j, 0))) continue;
-      const int from = binOf(position(j, 0) - 0.5 * l0), to = binOf(position(j, 0) + 0.5 * l0);
-      for (int b = from; b < to; ++b) occupied[b] = 1;   // [from, to): the l0 the particle covers
-      occupied[binOf(position(j, 0))] = 1;
-    }
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, bins, occupied.data(), occupiedAll.data());
-    int first = 0;
-    while (first < bins && !occupiedAll[first]) ++first;
-    int last = first, gap = 0;
-    for (int b = first; b < bins; ++b) {
-      if (occupiedAll[b]) {
-        last = b;
-        gap = 0;
-      } else if (++gap >= 2 * binsPerSpacing) {
-        break;
-      }
-    }
-    double edge = -std::numeric_limits<double>::infinity(), edgeAll = edge;
-    for (int j = 0; j < n; ++j) {
-      if (isFluid(kind(j)) && std::isfinite(position(j, 0)) && binOf(position(j, 0)) <= last)
-        edge = std::max(edge, position(j, 0) + 0.5 * l0);
-    }
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, edge, Teuchos::outArg(edgeAll));
-    values.push_back(first < bins && std::isfinite(edgeAll) ? edgeAll : notANumber);
-  }
+  if (layout_.surgeFront) values.push_back(surgeFront(position, kind, n, l0, layout_.xMin, layout_.xMax, comm));
   return values;
 }
 
