@@ -3,11 +3,12 @@
 # Idempotent: packages already present are not touched and nothing is downloaded.
 # The per-package Trilinos -dev packages leave CMake configs unresolved, hence trilinos-all-dev;
 # the scotch -dev packages are needed at link time; HDF5 must be the OpenMPI build that Trilinos
-# links (never libhdf5-dev alongside: two HDF5 libraries in one process clash).
+# links (never libhdf5-dev alongside: two HDF5 libraries in one process clash). clang-format (14 on
+# Debian 12) is what scripts/check-format.sh checks the C++ style with.
 set -euo pipefail
 
 packages=(
-  build-essential cmake git
+  build-essential cmake git clang-format
   trilinos-all-dev libptscotch-dev libscotch-dev libhdf5-openmpi-dev
   openmpi-bin libgtest-dev
   python3-matplotlib python3-h5py python3-numpy

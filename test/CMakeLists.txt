@@ -1,5 +1,6 @@
 # The CTest suite. test/ mirrors packages/: one folder per layer, plus the end-to-end checks of the
-# program and the examples. Labels: unit, validation, cli, io, mpi.
+# program and the examples, and the header self-containment check (test/headers). Labels: unit,
+# validation, cli, io, mpi, build.
 find_package(GTest REQUIRED)
 
 # A GoogleTest executable whose main initialises MPI and Kokkos (test/common/TestMain.cpp).
@@ -44,7 +45,8 @@ endif()
 find_program(TRIMPS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(TRIMPS_PVPYTHON pvpython)
 
-foreach(dir particles distribution neighbors operator solver io driver dam_break geometry waves flip_through cli install)
+foreach(dir particles distribution neighbors operator solver io driver dam_break geometry waves flip_through cli install
+            headers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -231,7 +231,7 @@ Teuchos::ParameterList damBreakCase(const Options& o, double spacing, const std:
   column.set("y max", columnHeight);
   auto& output = c.sublist("output");
   output.set("directory", directory);
-  output.set("snapshot interval", 0.0);   // the first and the last step only
+  output.set("snapshot interval", 0.0);  // the first and the last step only
   output.set("probe interval", 0.0);
   output.set("progress interval", 1.0e9);
   auto& solver = c.sublist("solver");
@@ -251,9 +251,9 @@ struct Row {
   double iterationsMean = 0.0;
   int iterationsMax = 0;
   long long failures = 0;
-  long long setups = 0;            // MueLu hierarchies built
-  double nonzerosMean = 0.0;       // of the PPE matrix, global
-  double front = 0.0;              // surge front at the end [m]
+  long long setups = 0;               // MueLu hierarchies built
+  double nonzerosMean = 0.0;          // of the PPE matrix, global
+  double front = 0.0;                 // surge front at the end [m]
   double peakBytesPerParticle = 0.0;  // peak resident memory (VmHWM) summed over ranks / particles
   double tolerance = 0.0;
   std::string status;
@@ -331,25 +331,25 @@ void printTable(std::ostream& out, const std::vector<Row>& rows) {
   std::snprintf(line, sizeof(line),
                 "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s %6s | %8s %8s %9s %8s %6s %s\n",
                 "l0 [m]", "fluid", "wall", "dummy", "total", "steps", "total", "neighbor", "operator", "assembly",
-                "precond", "CG", "output", "PPE it", "max", "fail", "setups", "Mpart*st", "setup s", "tolerance", "front",
-                "peak", "status");
+                "precond", "CG", "output", "PPE it", "max", "fail", "setups", "Mpart*st", "setup s", "tolerance",
+                "front", "peak", "status");
   out << line;
   std::snprintf(line, sizeof(line),
-                "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s %6s | %8s %8s %9s %8s %6s\n", "", "",
-                "", "", "", "", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "mean", "", "",
-                "AMG", "per s", "", "", "x [m]", "KB/p");
+                "%9s %7s %6s %6s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %6s %5s %4s %6s | %8s %8s %9s %8s %6s\n", "",
+                "", "", "", "", "", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "ms/step", "mean",
+                "", "", "AMG", "per s", "", "", "x [m]", "KB/p");
   out << line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof(line),
-                  "%9.6f %7lld %6lld %6lld %7lld %5lld | %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f | %6.1f %5d %4lld %6lld | "
-                  "%8.3f %8.2f %9.1e %8.5f %6.2f %s\n",
-                  r.spacing, r.counts.fluid, r.counts.wall, r.counts.dummy, r.counts.total(), r.steps,
-                  perStep(r.wallSeconds, r.steps), perStep(r.phases.neighborSearch, r.steps),
-                  perStep(r.phases.operators, r.steps), perStep(r.phases.assembly, r.steps),
-                  perStep(r.phases.preconditionerSetup, r.steps), perStep(r.phases.solve, r.steps),
-                  perStep(r.phases.output, r.steps), r.iterationsMean, r.iterationsMax, r.failures, r.setups,
-                  megaParticleSteps(r), r.setupSeconds, r.tolerance, r.front, r.peakBytesPerParticle / 1024.0,
-                  r.status.c_str());
+    std::snprintf(
+        line, sizeof(line),
+        "%9.6f %7lld %6lld %6lld %7lld %5lld | %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f | %6.1f %5d %4lld %6lld | "
+        "%8.3f %8.2f %9.1e %8.5f %6.2f %s\n",
+        r.spacing, r.counts.fluid, r.counts.wall, r.counts.dummy, r.counts.total(), r.steps,
+        perStep(r.wallSeconds, r.steps), perStep(r.phases.neighborSearch, r.steps),
+        perStep(r.phases.operators, r.steps), perStep(r.phases.assembly, r.steps),
+        perStep(r.phases.preconditionerSetup, r.steps), perStep(r.phases.solve, r.steps),
+        perStep(r.phases.output, r.steps), r.iterationsMean, r.iterationsMax, r.failures, r.setups,
+        megaParticleSteps(r), r.setupSeconds, r.tolerance, r.front, r.peakBytesPerParticle / 1024.0, r.status.c_str());
     out << line;
   }
 }
@@ -380,14 +380,14 @@ void writeCsv(const std::string& path, const std::vector<Row>& rows) {
 //! What one rank measured over the measured steps (sums; divided by the step count for output).
 //! Gathered to rank 0 as a flat array of doubles, one block per rank.
 enum RankField : int {
-  rfOwned,              //!< owned particles, summed over steps
-  rfGhosts,             //!< ghost particles received, summed over steps
-  rfPressureGhosts,     //!< ghosts that carry a PPE unknown (fluid, wall), summed over steps
-  rfPressureExports,    //!< this rank's pressure-carrying particles sent as ghosts, summed over steps
-  rfGhostExports,       //!< all particles this rank sends as ghosts, summed over steps
+  rfOwned,            //!< owned particles, summed over steps
+  rfGhosts,           //!< ghost particles received, summed over steps
+  rfPressureGhosts,   //!< ghosts that carry a PPE unknown (fluid, wall), summed over steps
+  rfPressureExports,  //!< this rank's pressure-carrying particles sent as ghosts, summed over steps
+  rfGhostExports,     //!< all particles this rank sends as ghosts, summed over steps
   rfOwnedMin,
   rfOwnedMax,
-  rfLoopSeconds,        //!< wall time inside Simulation::step() of the measured steps
+  rfLoopSeconds,  //!< wall time inside Simulation::step() of the measured steps
   rfDistribution,
   rfNeighborSearch,
   rfOperators,
@@ -397,10 +397,10 @@ enum RankField : int {
   rfMigrationBytes,
   rfGhostBuildBytes,
   rfHaloRefreshBytes,
-  rfPpeEstimateBytes,   //!< sum over steps of pressure exports x 8 B x CG iterations (an estimate)
-  rfSetupSeconds,       //!< Simulation constructor
+  rfPpeEstimateBytes,  //!< sum over steps of pressure exports x 8 B x CG iterations (an estimate)
+  rfSetupSeconds,      //!< Simulation constructor
   rfFirstStepSeconds,
-  rfLaterWarmupSeconds, //!< warm-up steps 2..W
+  rfLaterWarmupSeconds,  //!< warm-up steps 2..W
   rfCount
 };
 using RankRecord = std::array<double, rfCount>;
@@ -518,7 +518,8 @@ ScalingRow runScaling(const Options& o, double spacing, const std::string& direc
       mine[rfOwnedMax] = std::max(mine[rfOwnedMax], owned);
       mine[rfGhosts] += particles.numGhosts();
       long long pressureGhosts = 0, pressureExports = 0, exports = 0;
-      for (int i = particles.numOwned; i < particles.size(); ++i) pressureGhosts += trimps::carriesPressure(particles.kind(i));
+      for (int i = particles.numOwned; i < particles.size(); ++i)
+        pressureGhosts += trimps::carriesPressure(particles.kind(i));
       if (!halo.importer().is_null()) {
         const auto exported = halo.importer()->getExportLIDs();
         exports = exported.size();
@@ -562,16 +563,18 @@ void printScaling(std::ostream& out, const ScalingRow& r) {
   char line[640];
   const double steps = std::max<long long>(r.steps, 1);
   out << "l0 = " << r.spacing << " m, " << r.ranks << " rank(s): " << r.counts.fluid << " fluid + " << r.counts.wall
-      << " wall + " << r.counts.dummy << " dummy = " << r.counts.total() << " particles; " << r.warmup
-      << " warm-up + " << r.steps << " measured steps (" << r.status << ")\n";
+      << " wall + " << r.counts.dummy << " dummy = " << r.counts.total() << " particles; " << r.warmup << " warm-up + "
+      << r.steps << " measured steps (" << r.status << ")\n";
   if (r.warmup > 0) {
     std::snprintf(line, sizeof(line),
                   "  set-up %.2f s, first step %.1f ms, warm-up steps 2..%d %.1f ms/step (max over ranks)\n",
                   r.maxOf(rfSetupSeconds), 1000.0 * r.maxOf(rfFirstStepSeconds), r.warmup,
                   r.warmup > 1 ? 1000.0 * r.maxOf(rfLaterWarmupSeconds) / (r.warmup - 1) : 0.0);
   } else {
-    std::snprintf(line, sizeof(line), "  set-up %.2f s; no warm-up: the first step (AMG set-up from scratch) is "
-                  "among the measured ones\n", r.maxOf(rfSetupSeconds));
+    std::snprintf(line, sizeof(line),
+                  "  set-up %.2f s; no warm-up: the first step (AMG set-up from scratch) is "
+                  "among the measured ones\n",
+                  r.maxOf(rfSetupSeconds));
   }
   out << line;
   std::snprintf(line, sizeof(line), "  %-6s %8s %8s %8s %8s %8s %8s %8s %8s\n", "", "step", "distrib", "neighbor",
@@ -589,7 +592,8 @@ void printScaling(std::ostream& out, const ScalingRow& r) {
   }
   timeLine("max", [&](int f) { return f < 0 ? r.maxOtherMs() : r.maxMs(f); });
   out << "  (ms per measured step)\n";
-  std::snprintf(line, sizeof(line), "  PPE iterations mean %.1f max %d, failures %lld; load imbalance mean %.3f max %.3f; "
+  std::snprintf(line, sizeof(line),
+                "  PPE iterations mean %.1f max %d, failures %lld; load imbalance mean %.3f max %.3f; "
                 "rebalances %lld; migrated %.1f particles/step\n",
                 r.iterationsTotal / steps, r.iterationsMax, r.failures, r.imbalanceTotal / steps, r.imbalanceMax,
                 r.rebalances, r.migrated / steps);
@@ -663,14 +667,13 @@ void writeRankCsv(const std::string& path, const std::vector<ScalingRow>& rows) 
     for (int k = 0; k < r.ranks; ++k) {
       out << r.spacing << "," << r.ranks << "," << k << "," << r.steps << "," << r.perStepValue(rfOwned, k) << ","
           << r.perRank[k][rfOwnedMin] << "," << r.perRank[k][rfOwnedMax] << "," << r.perStepValue(rfGhosts, k) << ","
-          << r.ghostRatio(k) << "," << r.perStepValue(rfPressureGhosts, k) << ","
-          << r.perStepValue(rfGhostExports, k) << "," << r.perStepValue(rfPressureExports, k) << ","
-          << r.perStepMs(rfLoopSeconds, k) << "," << r.perStepMs(rfDistribution, k) << ","
-          << r.perStepMs(rfNeighborSearch, k) << "," << r.perStepMs(rfOperators, k) << ","
-          << r.perStepMs(rfAssembly, k) << "," << r.perStepMs(rfPreconditionerSetup, k) << ","
-          << r.perStepMs(rfSolve, k) << "," << r.otherMs(k) << "," << r.perStepValue(rfMigrationBytes, k) << ","
-          << r.perStepValue(rfGhostBuildBytes, k) << "," << r.perStepValue(rfHaloRefreshBytes, k) << ","
-          << r.perStepValue(rfPpeEstimateBytes, k) << "\n";
+          << r.ghostRatio(k) << "," << r.perStepValue(rfPressureGhosts, k) << "," << r.perStepValue(rfGhostExports, k)
+          << "," << r.perStepValue(rfPressureExports, k) << "," << r.perStepMs(rfLoopSeconds, k) << ","
+          << r.perStepMs(rfDistribution, k) << "," << r.perStepMs(rfNeighborSearch, k) << ","
+          << r.perStepMs(rfOperators, k) << "," << r.perStepMs(rfAssembly, k) << ","
+          << r.perStepMs(rfPreconditionerSetup, k) << "," << r.perStepMs(rfSolve, k) << "," << r.otherMs(k) << ","
+          << r.perStepValue(rfMigrationBytes, k) << "," << r.perStepValue(rfGhostBuildBytes, k) << ","
+          << r.perStepValue(rfHaloRefreshBytes, k) << "," << r.perStepValue(rfPpeEstimateBytes, k) << "\n";
     }
   }
 }

@@ -91,10 +91,12 @@ def main():
               "PPE it mean/max | set-ups | M particle-steps/s | peak KB/particle | front x [m] | tolerance |")
         print("|" + "---|" * 15)
         for r in results[name]:
-            print(f"| {1000 * r['spacing']:.2f} | {int(r['total'])} | {int(r['steps'])} | {r['ms_per_step_total']:.1f} | "
+            print(f"| {1000 * r['spacing']:.2f} | {int(r['total'])} | {int(r['steps'])} | "
+                  f"{r['ms_per_step_total']:.1f} | "
                   f"{r['ms_per_step_neighbor_search']:.1f} | {r['ms_per_step_operators']:.1f} | "
                   f"{r['ms_per_step_matrix_assembly']:.1f} | {r['ms_per_step_preconditioner_setup']:.1f} | "
-                  f"{r['ms_per_step_cg_solve']:.1f} | {r['ppe_iterations_mean']:.1f} / {int(r['ppe_iterations_max'])} | "
+                  f"{r['ms_per_step_cg_solve']:.1f} | "
+                  f"{r['ppe_iterations_mean']:.1f} / {int(r['ppe_iterations_max'])} | "
                   f"{int(r['preconditioner_setups'])} | {r['million_particle_steps_per_s']:.3f} | "
                   f"{r['peak_bytes_per_particle'] / 1024:.2f} | {r['surge_front_m']:.5f} | {r['ppe_tolerance']:.0e} |")
         print()

@@ -266,7 +266,8 @@ def main():
         print(f"{'foreign CPU':<18} " + " ".join(f"{rows[n].get('foreign_cpu_during_run', ''):>11}"
                                                    for n in [base] + others)
               + "   (other processes' share of the machine during the run; 0 = idle)")
-        print(f"{'CPU ref. [ms]':<18} " + " ".join(f"{rows[n].get('cpu_reference_ms', ''):>11}" for n in [base] + others)
+        print(f"{'CPU ref. [ms]':<18} " + " ".join(f"{rows[n].get('cpu_reference_ms', ''):>11}"
+                                                   for n in [base] + others)
               + "   (a fixed Python loop just before the run: equal values = equally fast CPU)")
 
         print("\nCommunication per step per rank (bytes sent; the PPE figure is an ESTIMATE: one import of the")

@@ -386,7 +386,8 @@ bad_case("wall_folds_back", lambda: with_value("geometry/walls/w", {"points": [0
          contains=[WALLS, "folds back", "(0.15, 0.15)"])
 bad_case("wall_points_not_a_list", lambda: with_value("geometry/walls/w", {"points": "left wall"}),
          contains=[WALLS, "expected a list of real numbers"])
-bad_case("wall_non_finite_coordinate", lambda: with_value("geometry/walls/w", {"points": [0.05, float("nan"), 0.1, 0.1]}),
+bad_case("wall_non_finite_coordinate",
+         lambda: with_value("geometry/walls/w", {"points": [0.05, float("nan"), 0.1, 0.1]}),
          contains=[WALLS], any_of=[["must be finite", "expected a list of real numbers"]])
 bad_case("obstacle_zero_area",
          lambda: with_value("geometry/obstacles/rock", {"points": [0.05, 0.15, 0.1, 0.15, 0.15, 0.15]}),
@@ -438,7 +439,8 @@ def geometry_run(ctx):
     geometry = section_of(case, "geometry")
     geometry["walls"] = {"beach": {"points": [0.1, 0.0, 0.2, 0.05]}}
     geometry["obstacles"] = {"rock": {"points": [0.02, 0.0, 0.06, 0.0, 0.04, 0.02]}}
-    geometry["fluid polygons"] = {"sea": {"points": [0.0, 0.1, 0.2, 0.1, 0.2, 0.2, 0.0, 0.2], "still water level": 0.14}}
+    geometry["fluid polygons"] = {"sea": {"points": [0.0, 0.1, 0.2, 0.1, 0.2, 0.2, 0.0, 0.2],
+                                          "still water level": 0.14}}
     geometry["fluid"]["water"] = {"x min": 0.06, "x max": 0.2, "y min": 0.0, "y max": 0.1}
     case["trimps"]["pressure sensors"] = {"slope": {"x": 0.16, "y": 0.03, "radius": 0.04}}
     ctx.write_case(case)
@@ -764,7 +766,8 @@ def solver_failure_abort(ctx):
     result = ctx.trimps(hydrostatic_args(ctx, *SOLVER_FAILURE_OVERRIDES) + ["--output", "run"])
     check(result.returncode == 3, f"exit code {result.returncode}, expected 3 (failed run)")
     summary = load_summary(ctx, "run")
-    check(summary.get("status") == "solver failed", f"summary status {summary.get('status')!r}, expected 'solver failed'")
+    check(summary.get("status") == "solver failed",
+          f"summary status {summary.get('status')!r}, expected 'solver failed'")
     failure = summary.get("failure", "")
     check(re.search(r"\bstep 1\b", failure), f"the failure message does not name the step: {failure!r}")
     check(re.search(r"\b1 iterations?\b", failure), f"the failure message does not give the iterations: {failure!r}")
@@ -822,7 +825,8 @@ def preview(ctx):
         check(f"preview written: {png}" in result.stdout, f"no 'preview written' line naming {png}")
         found = listing(ctx.path(out))
         expected = {"preview.png", "particles.xdmf", "snapshots", os.path.join("snapshots", "snapshot_000000.h5")}
-        check(found == expected, f"{ranks} rank(s): wrote {sorted(found)}, expected {sorted(expected)} (no step, no summary)")
+        check(found == expected,
+              f"{ranks} rank(s): wrote {sorted(found)}, expected {sorted(expected)} (no step, no summary)")
         with open(png, "rb") as f:
             data = f.read()
         check(data[:8] == b"\x89PNG\r\n\x1a\n", "preview.png is not a PNG")

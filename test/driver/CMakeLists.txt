@@ -39,7 +39,8 @@ foreach(ranks 2 3)
             ${ranks} 1e-6 1e-9 0 ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
   add_test(NAME compare_ranks_dam_break_np${ranks}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:trimps>
-            ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_dam_break_np${ranks}
+            ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_dam_break_np${ranks}
             ${ranks} 1e-5 1e-6 50 ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
   set_tests_properties(compare_ranks_tank_np${ranks} compare_ranks_dam_break_np${ranks} PROPERTIES
                        LABELS "mpi;validation" PROCESSORS ${ranks} TIMEOUT 600)
@@ -57,11 +58,13 @@ endforeach()
 foreach(ranks 2 3)
   add_test(NAME compare_ranks_tank_enhanced_np${ranks}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:trimps>
-            ${CMAKE_CURRENT_SOURCE_DIR}/small_tank.yaml ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_tank_enhanced_np${ranks}
+            ${CMAKE_CURRENT_SOURCE_DIR}/small_tank.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_tank_enhanced_np${ranks}
             ${ranks} 1e-6 1e-9 0 --set=method=enhanced ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
   add_test(NAME compare_ranks_dam_break_enhanced_np${ranks}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:trimps>
-            ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_dam_break_enhanced_np${ranks}
+            ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_dam_break_enhanced_np${ranks}
             ${ranks} 1e-5 1e-6 20 --set=method=enhanced --set=time/end=0.1 ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
   set_tests_properties(compare_ranks_tank_enhanced_np${ranks} compare_ranks_dam_break_enhanced_np${ranks} PROPERTIES
                        LABELS "mpi;validation" PROCESSORS ${ranks} TIMEOUT 600)

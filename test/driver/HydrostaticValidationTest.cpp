@@ -79,7 +79,8 @@ HydrostaticRun run(const std::string& method) {
   double centreAtOneSecond = NAN;
   while (simulation.time() < endTime * (1.0 - 1.0e-12)) {
     simulation.step();
-    if (std::isnan(centreAtOneSecond) && simulation.time() >= 1.0 - 1.0e-9) centreAtOneSecond = fluidCentreHeight(simulation);
+    if (std::isnan(centreAtOneSecond) && simulation.time() >= 1.0 - 1.0e-9)
+      centreAtOneSecond = fluidCentreHeight(simulation);
     const auto host = trimps::copyToHost(simulation.particles());
     if (simulation.time() >= windowStart) samples.push_back(simulation.probePressures().at(0));
     for (int i = 0; i < simulation.particles().numOwned; ++i) {
@@ -102,10 +103,11 @@ const HydrostaticRun& resultOf(const std::string& method) {
   if (it == cache.end()) {
     it = cache.emplace(method, run(method)).first;
     const auto& r = it->second;
-    std::printf("[hydrostatic] %-8s mean %.1f Pa (theory %.1f, error %+.2f%%), std %.1f Pa, highest rise %.4f m, "
-                "centre of mass 1-2 s %+.4f mm\n",
-                method.c_str(), r.meanPressure, r.theory, 100.0 * (r.meanPressure - r.theory) / r.theory,
-                r.standardDeviation, r.highestRise, 1000.0 * r.centreDrift);
+    std::printf(
+        "[hydrostatic] %-8s mean %.1f Pa (theory %.1f, error %+.2f%%), std %.1f Pa, highest rise %.4f m, "
+        "centre of mass 1-2 s %+.4f mm\n",
+        method.c_str(), r.meanPressure, r.theory, 100.0 * (r.meanPressure - r.theory) / r.theory, r.standardDeviation,
+        r.highestRise, 1000.0 * r.centreDrift);
   }
   return it->second;
 }

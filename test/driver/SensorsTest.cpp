@@ -29,7 +29,7 @@ constexpr double width = 0.4;
 constexpr double density = 1000.0;
 constexpr double gravity = 9.81;
 constexpr double endTime = 1.0;
-constexpr double windowStart = 0.5;  // after the start-up transient
+constexpr double windowStart = 0.5;                          // after the start-up transient
 const std::vector<double> sensorHeights{0.148, 0.1, 0.052};  // on wall-particle rows: (j + 1/2) l0
 
 Teuchos::ParameterList stillWater(const std::string& method) {
@@ -38,17 +38,29 @@ Teuchos::ParameterList stillWater(const std::string& method) {
   c.sublist("particles").set("spacing", spacing);
   c.sublist("time").set("end", endTime).set("dt", 1.0e-3);
   c.sublist("geometry").sublist("tank").set("x max", width).set("height", 0.28);
-  c.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.0).set("x max", width).set("y min", 0.0).set(
-      "y max", depth);
+  c.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.0)
+      .set("x max", width)
+      .set("y min", 0.0)
+      .set("y max", depth);
   for (size_t k = 0; k < sensorHeights.size(); ++k) {
-    c.sublist("pressure sensors").sublist("left " + std::to_string(k)).set("x", 0.0).set("y", sensorHeights[k])
+    c.sublist("pressure sensors")
+        .sublist("left " + std::to_string(k))
+        .set("x", 0.0)
+        .set("y", sensorHeights[k])
         .set("radius", 3.0 * spacing);
   }
   c.sublist("force sensors").sublist("left wall").set("x0", 0.0).set("y0", 0.0).set("x1", 0.0).set("y1", 0.28);
   c.sublist("wave gauges").sublist("middle").set("x", width / 2);
   // Half a spacing off the middle gauge's position relative to the lattice (2.5 l0 from it), so the
   // two gauges see the lattice's columns at different offsets.
-  c.sublist("wave gauges").sublist("middle volume").set("x", width / 2 + 0.02).set("measure", "volume").set("floor", 0.0);
+  c.sublist("wave gauges")
+      .sublist("middle volume")
+      .set("x", width / 2 + 0.02)
+      .set("measure", "volume")
+      .set("floor", 0.0);
   c.sublist("surge front").set("enabled", true);
   return c;
 }
@@ -191,7 +203,8 @@ struct HandSetSensors {
   // p(x, y) on each kind; returns {raw, average}
   template <class Field>
   std::pair<double, double> read(Field field) {
-    for (int i = 0; i < host.size(); ++i) host.pressure(i) = field(host.position(i, 0), host.position(i, 1), host.kind(i));
+    for (int i = 0; i < host.size(); ++i)
+      host.pressure(i) = field(host.position(i, 0), host.position(i, 1), host.kind(i));
     Kokkos::deep_copy(particles.pressure, host.pressure);
     const auto v = sensors->evaluate(particles, *Teuchos::DefaultComm<int>::getComm());
     return {v[0], v[1]};
@@ -205,7 +218,8 @@ TEST(Sensors, AverageOfALinearFieldIsItsValueAtTheCentreAndIgnoresDummies) {
     // linear in y (symmetric disc: exact) and in x (the disc is one-sided, wall behind, fluid in
     // front: the mean is the field at the weighted centroid, which the test does not pin); dummies
     // hold a huge value that must not leak in
-    const auto [raw, average] = h.read([&](double, double y, int kind) { return kind == dummy ? 1.0e9 : 5000.0 - 20000.0 * (y - 0.1); });
+    const auto [raw, average] =
+        h.read([&](double, double y, int kind) { return kind == dummy ? 1.0e9 : 5000.0 - 20000.0 * (y - 0.1); });
     EXPECT_NEAR(average, 5000.0, 1.0e-6) << "R = " << radius;
     EXPECT_NEAR(raw, 5000.0, 1.0e-6) << "the raw column is the wall particle on the sensor's row";
   }

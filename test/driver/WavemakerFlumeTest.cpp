@@ -24,7 +24,7 @@ constexpr double depth = 0.1;
 constexpr double length = 3.0;
 constexpr double height = 0.02;
 constexpr double period = 1.0;
-constexpr double gaugeX = 0.3;                  // three depths from the paddle
+constexpr double gaugeX = 0.3;                      // three depths from the paddle
 constexpr double windowStart = 1.5, endTime = 2.5;  // waves at the gauge, no reflection yet (it returns after ~7 s)
 
 Teuchos::ParameterList flume() {
@@ -33,8 +33,13 @@ Teuchos::ParameterList flume() {
   c.sublist("particles").set("spacing", spacing);
   c.sublist("time").set("end", endTime).set("dt", 1.0e-3);
   c.sublist("geometry").sublist("tank").set("x max", length).set("height", 2.0 * depth);
-  c.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.0).set("x max", length).set("y min", 0.0).set(
-      "y max", depth);
+  c.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.0)
+      .set("x max", length)
+      .set("y min", 0.0)
+      .set("y max", depth);
   c.sublist("wavemaker").set("enabled", true).set("height", height).set("period", period).set("depth", depth);
   c.sublist("wave gauges").sublist("gauge").set("x", gaugeX);
   return c;

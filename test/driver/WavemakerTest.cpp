@@ -34,7 +34,7 @@ TEST(Wavemaker, WaveNumberHasTheShallowAndDeepLimits) {
 
 TEST(Wavemaker, PistonTransferFunctionHasItsLimitsAndGrowsWithDepth) {
   EXPECT_NEAR(trimps::pistonHeightOverStroke(0.01) / 0.01, 1.0, 1.0e-4);  // shallow: H/S = kh
-  EXPECT_NEAR(trimps::pistonHeightOverStroke(30.0), 2.0, 1.0e-12);         // deep: H/S = 2
+  EXPECT_NEAR(trimps::pistonHeightOverStroke(30.0), 2.0, 1.0e-12);        // deep: H/S = 2
   double previous = 0.0;
   for (double kh = 0.05; kh < 6.0; kh += 0.05) {
     const double ratio = trimps::pistonHeightOverStroke(kh);

@@ -89,7 +89,8 @@ def main():
         floors.update({s["name"]: scale * s["wall particles"] * summary["options"]["spacing"]
                        for s in summary["sensors"] if s["type"] == "force"})
         one_s = np.genfromtxt(sensor_file, delimiter=",", names=True, deletechars="", replace_space=" ")
-        many_s = np.genfromtxt(os.path.join(parallel[0], "sensors.csv"), delimiter=",", names=True, deletechars="", replace_space=" ")
+        many_s = np.genfromtxt(os.path.join(parallel[0], "sensors.csv"), delimiter=",", names=True, deletechars="",
+                               replace_space=" ")
         for name in one_s.dtype.names[1:]:
             difference = np.nanmax(np.abs(one_s[name] - many_s[name]))
             if not np.array_equal(np.isnan(one_s[name]), np.isnan(many_s[name])):
@@ -110,9 +111,11 @@ def main():
     if not probe_difference <= pressure_tolerance * scale:
         failures.append(f"probe values differ by more than {pressure_tolerance} of the largest pressure")
     if distribution["migrated particles"] < min_migrated:
-        failures.append(f"only {distribution['migrated particles']} migrations (the case must exercise >= {min_migrated})")
+        failures.append(f"only {distribution['migrated particles']} migrations "
+                        f"(the case must exercise >= {min_migrated})")
 
-    files_a = sorted(glob.glob(os.path.join(parallel[0], "snapshots", "*.h5"))) + [os.path.join(parallel[0], "probes.csv")]
+    files_a = (sorted(glob.glob(os.path.join(parallel[0], "snapshots", "*.h5")))
+               + [os.path.join(parallel[0], "probes.csv")])
     files_a += [p for p in (os.path.join(parallel[0], "sensors.csv"),) if os.path.exists(p)]
     for a in files_a:
         b = a.replace(parallel[0], parallel[1])

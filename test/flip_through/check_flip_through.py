@@ -76,7 +76,8 @@ def main():
             failures.append(f"{method}: the fine window {window} s does not cover t~ = {result['t~ span']} around "
                             f"the impact at t = {result['impact time [s]']:.4f} s")
         kind = "a dynamic impact" if result["impact detected"] else "no dynamic impact (below the quasi-static bound)"
-        print(f"{method}: {kind}; t~ = 0 at t = {result['impact time [s]']:.4f} s, peak {result['peak pressure [Pa]']:.0f} Pa at "
+        print(f"{method}: {kind}; t~ = 0 at t = {result['impact time [s]']:.4f} s, "
+              f"peak {result['peak pressure [Pa]']:.0f} Pa at "
               f"t~ = {result['peak t~']:.0f}, {result['dropouts after t~ 500']} zero-pressure dropouts after t~ = 500 "
               f"({result['dropout samples']} of {result['samples after t~ 500']} samples)", flush=True)
     if all(m in results and "impact time [s]" in results[m] for m in ["MPS", "CMPS-HS"]):

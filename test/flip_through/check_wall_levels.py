@@ -69,7 +69,8 @@ def main():
         # Crests at t = k T; the window opens on the back of the crest at 5 T, 3.8 mm above the still
         # water level (inside the 5 mm band, as the first calibration run at 8 mm did: +4.8 mm), and
         # ends at 8.4 T: down-crossings at 5.25, 6.25, 7.25, 8.25 T, three complete waves.
-        run = write_record(os.path.join(work, "cosine"), lambda t: a * math.cos(2.0 * math.pi * t / PERIOD), t_end=10 * PERIOD)
+        run = write_record(os.path.join(work, "cosine"), lambda t: a * math.cos(2.0 * math.pi * t / PERIOD),
+                           t_end=10 * PERIOD)
         expect("cosine, window opening on a crest's back",
                calibrate_stroke.wall_levels(run, "wall", SWL, 5.235 * PERIOD, 8.4 * PERIOD), [a] * 3, [a] * 3)
 

@@ -43,9 +43,18 @@ Teuchos::ParameterList baseCase() {
 Teuchos::ParameterList tankCase(double width, double height, double fluidWidth, double fluidHeight, int wall = 2,
                                 int dummy = 2) {
   Teuchos::ParameterList c = baseCase();
-  c.sublist("geometry").sublist("tank").set("x max", width).set("height", height).set("wall layers", wall).set(
-      "dummy layers", dummy);
-  c.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.0).set("x max", fluidWidth).set("y min", 0.0)
+  c.sublist("geometry")
+      .sublist("tank")
+      .set("x max", width)
+      .set("height", height)
+      .set("wall layers", wall)
+      .set("dummy layers", dummy);
+  c.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.0)
+      .set("x max", fluidWidth)
+      .set("y min", 0.0)
       .set("y max", fluidHeight);
   return c;
 }
@@ -82,13 +91,15 @@ std::vector<SeedParticle> referenceBoxes(double x0, double y0, long long columns
                                          int dummyLayers, long long fi0, long long fi1, long long fj0, long long fj1) {
   std::vector<SeedParticle> seeds;
   for (long long j = fj0; j < fj1; ++j)
-    for (long long i = fi0; i < fi1; ++i) seeds.push_back({x0 + (i + 0.5) * l0, y0 + (j + 0.5) * l0, ParticleKind::Fluid});
+    for (long long i = fi0; i < fi1; ++i)
+      seeds.push_back({x0 + (i + 0.5) * l0, y0 + (j + 0.5) * l0, ParticleKind::Fluid});
   const long long layers = wallLayers + dummyLayers;
   for (long long j = -layers; j < rows; ++j) {
     for (long long i = -layers; i < columns + layers; ++i) {
       const long long layer = std::max({-1 - i, i - columns, -1 - j});
       if (layer < 0) continue;
-      seeds.push_back({x0 + (i + 0.5) * l0, y0 + (j + 0.5) * l0, layer < wallLayers ? ParticleKind::Wall : ParticleKind::Dummy});
+      seeds.push_back(
+          {x0 + (i + 0.5) * l0, y0 + (j + 0.5) * l0, layer < wallLayers ? ParticleKind::Wall : ParticleKind::Dummy});
     }
   }
   return seeds;
@@ -110,14 +121,26 @@ TEST(Geometry, TankIsThePolylineOfTheBoxGeneration) {
   for (const Config& k : {Config{0.0, 0.0, 10, 14, 10, 10, 2, 2}, Config{0.0, 0.0, 10, 10, 10, 5, 2, 2},
                           Config{-0.13, 0.07, 17, 9, 6, 4, 1, 0}, Config{0.25, -0.4, 5, 23, 5, 23, 3, 4}}) {
     Teuchos::ParameterList c = baseCase();
-    c.sublist("geometry").sublist("tank").set("x min", k.x0).set("y min", k.y0).set("x max", k.x0 + k.columns * l0)
-        .set("height", k.rows * l0).set("wall layers", k.wall).set("dummy layers", k.dummy);
-    c.sublist("geometry").sublist("fluid").sublist("water").set("x min", k.x0).set("x max", k.x0 + k.fluidColumns * l0)
-        .set("y min", k.y0).set("y max", k.y0 + k.fluidRows * l0);
+    c.sublist("geometry")
+        .sublist("tank")
+        .set("x min", k.x0)
+        .set("y min", k.y0)
+        .set("x max", k.x0 + k.columns * l0)
+        .set("height", k.rows * l0)
+        .set("wall layers", k.wall)
+        .set("dummy layers", k.dummy);
+    c.sublist("geometry")
+        .sublist("fluid")
+        .sublist("water")
+        .set("x min", k.x0)
+        .set("x max", k.x0 + k.fluidColumns * l0)
+        .set("y min", k.y0)
+        .set("y max", k.y0 + k.fluidRows * l0);
     const auto validated = trimps::validateCase(c, "test.yaml");
     const auto particles = trimps::buildInitialParticles(validated);
     const auto host = trimps::copyToHost(particles);
-    const auto reference = referenceBoxes(k.x0, k.y0, k.columns, k.rows, k.wall, k.dummy, 0, k.fluidColumns, 0, k.fluidRows);
+    const auto reference =
+        referenceBoxes(k.x0, k.y0, k.columns, k.rows, k.wall, k.dummy, 0, k.fluidColumns, 0, k.fluidRows);
     ASSERT_EQ(static_cast<size_t>(host.size()), reference.size());
     for (size_t n = 0; n < reference.size(); ++n) {
       ASSERT_EQ(host.position(n, 0), reference[n].x) << n;  // bit for bit
@@ -125,7 +148,8 @@ TEST(Geometry, TankIsThePolylineOfTheBoxGeneration) {
       ASSERT_EQ(host.kind(n), trimps::kindCode(reference[n].kind)) << n;
       ASSERT_EQ(host.globalId(n), static_cast<long long>(n));
     }
-    const Counts got = countsOf(reference), want = expectedCounts(k.fluidColumns, k.fluidRows, k.columns, k.rows, k.wall, k.dummy);
+    const Counts got = countsOf(reference),
+                 want = expectedCounts(k.fluidColumns, k.fluidRows, k.columns, k.rows, k.wall, k.dummy);
     EXPECT_EQ(got.fluid, want.fluid);
     EXPECT_EQ(got.wall, want.wall);
     EXPECT_EQ(got.dummy, want.dummy);
@@ -136,8 +160,12 @@ TEST(Geometry, TankIsThePolylineOfTheBoxGeneration) {
     const double x1 = k.x0 + k.columns * l0, top = k.y0 + k.rows * l0;
     w.sublist("geometry").sublist("tank").set("enabled", false);
     w.sublist("geometry").set("lattice origin", list({k.x0, k.y0}));
-    w.sublist("geometry").sublist("walls").sublist("tank").set("points", list({k.x0, top, k.x0, k.y0, x1, k.y0, x1, top}))
-        .set("wall layers", k.wall).set("dummy layers", k.dummy);
+    w.sublist("geometry")
+        .sublist("walls")
+        .sublist("tank")
+        .set("points", list({k.x0, top, k.x0, k.y0, x1, k.y0, x1, top}))
+        .set("wall layers", k.wall)
+        .set("dummy layers", k.dummy);
     const auto polyline = generate(w);
     ASSERT_EQ(polyline.size(), reference.size());
     for (size_t n = 0; n < reference.size(); ++n) {
@@ -150,10 +178,18 @@ TEST(Geometry, TankIsThePolylineOfTheBoxGeneration) {
 
 TEST(Geometry, BoxesAndPolygonsFillTheirCells) {
   Teuchos::ParameterList c = tankCase(0.3, 0.3, 0.1, 0.05);
-  c.sublist("geometry").sublist("fluid").sublist("drop").set("x min", 0.2).set("x max", 0.25).set("y min", 0.2).set(
-      "y max", 0.27);
+  c.sublist("geometry")
+      .sublist("fluid")
+      .sublist("drop")
+      .set("x min", 0.2)
+      .set("x max", 0.25)
+      .set("y min", 0.2)
+      .set("y max", 0.27);
   // A triangle below a level: cell centres inside the triangle and below y = 0.2.
-  c.sublist("geometry").sublist("fluid polygons").sublist("wedge").set("points", list({0.1, 0.0, 0.3, 0.0, 0.3, 0.3}))
+  c.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("wedge")
+      .set("points", list({0.1, 0.0, 0.3, 0.0, 0.3, 0.3}))
       .set("still water level", 0.2);
   const auto p = generate(c);
   long long triangle = 0;
@@ -213,7 +249,8 @@ DensityReport numberDensity(const Teuchos::ParameterList& raw, double level) {
     if (n < 0.97 * n0) {
       ++report.below;
       if (std::getenv("TRIMPS_GEOMETRY_VERBOSE"))
-        std::cout << "  n = " << n / n0 << " n0 at (" << p[a].x << ", " << p[a].y << ") kind " << static_cast<int>(p[a].kind) << "\n";
+        std::cout << "  n = " << n / n0 << " n0 at (" << p[a].x << ", " << p[a].y << ") kind "
+                  << static_cast<int>(p[a].kind) << "\n";
     }
   }
   return report;
@@ -221,7 +258,10 @@ DensityReport numberDensity(const Teuchos::ParameterList& raw, double level) {
 
 Teuchos::ParameterList waterAbove(Teuchos::ParameterList c, double x0, double x1, double y0, double level) {
   // A fluid polygon over everything, trimmed by the walls, below a level well above them.
-  c.sublist("geometry").sublist("fluid polygons").sublist("water").set("points", list({x0, y0, x1, y0, x1, level + 0.1, x0, level + 0.1}))
+  c.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("water")
+      .set("points", list({x0, y0, x1, y0, x1, level + 0.1, x0, level + 0.1}))
       .set("still water level", level);
   return c;
 }
@@ -229,7 +269,10 @@ Teuchos::ParameterList waterAbove(Teuchos::ParameterList c, double x0, double x1
 Teuchos::ParameterList slopeCase(double rise, int dummy = 2) {
   Teuchos::ParameterList c = baseCase();
   c.sublist("geometry").sublist("tank").set("x max", 0.6).set("height", 0.5).set("dummy layers", dummy);
-  c.sublist("geometry").sublist("walls").sublist("slope").set("points", list({0.1, 0.0, 0.6, rise * 0.5}))
+  c.sublist("geometry")
+      .sublist("walls")
+      .sublist("slope")
+      .set("points", list({0.1, 0.0, 0.6, rise * 0.5}))
       .set("dummy layers", dummy);
   return waterAbove(c, 0.0, 0.6, 0.0, 0.45);
 }
@@ -268,9 +311,16 @@ TEST(Geometry, CornersHaveAFullNumberDensity) {
   for (const auto& k : containers) {
     Teuchos::ParameterList c = baseCase();
     c.sublist("geometry").sublist("tank").set("enabled", false);
-    c.sublist("geometry").sublist("walls").sublist("container").set("points", k.points).set("closed", true).set(
-        "fluid side", k.side);
-    c.sublist("geometry").sublist("fluid polygons").sublist("water").set("points", list({-0.1, -0.1, 0.7, -0.1, 0.7, 0.5, -0.1, 0.5}));
+    c.sublist("geometry")
+        .sublist("walls")
+        .sublist("container")
+        .set("points", k.points)
+        .set("closed", true)
+        .set("fluid side", k.side);
+    c.sublist("geometry")
+        .sublist("fluid polygons")
+        .sublist("water")
+        .set("points", list({-0.1, -0.1, 0.7, -0.1, 0.7, 0.5, -0.1, 0.5}));
     expectFullDensity(c, std::numeric_limits<double>::infinity(), k.name);
   }
   // An open step: a bottom with an up-step (concave and convex right angles on the fluid side).
@@ -285,25 +335,37 @@ TEST(Geometry, ObstacleMoundHasAFullNumberDensity) {
   c.sublist("geometry").sublist("tank").set("x max", 0.8).set("height", 0.4);
   const auto mound = list({0.15, 0.0, 0.65, 0.0, 0.45, 0.02, 0.35, 0.02});  // 1/10 slopes, flat crest
   c.sublist("geometry").sublist("obstacles").sublist("mound").set("points", mound);
-  c.sublist("geometry").sublist("fluid polygons").sublist("water").set(
-      "points", list({0.0, 0.0, 0.15, 0.0, 0.35, 0.02, 0.45, 0.02, 0.65, 0.0, 0.8, 0.0, 0.8, 0.4, 0.0, 0.4}))
+  c.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("water")
+      .set("points", list({0.0, 0.0, 0.15, 0.0, 0.35, 0.02, 0.45, 0.02, 0.65, 0.0, 0.8, 0.0, 0.8, 0.4, 0.0, 0.4}))
       .set("still water level", 0.3);
   expectFullDensity(c, 0.3, "mound");
   // A taller obstacle in the water: a block with a 45 degree roof.
   Teuchos::ParameterList d = baseCase();
   d.sublist("geometry").sublist("tank").set("x max", 0.8).set("height", 0.4);
-  d.sublist("geometry").sublist("obstacles").sublist("house").set("points", list({0.3, 0.1, 0.5, 0.1, 0.5, 0.2, 0.4, 0.3, 0.3, 0.2}));
-  d.sublist("geometry").sublist("fluid polygons").sublist("water").set(
-      "points", list({0.0, 0.0, 0.8, 0.0, 0.8, 0.1, 0.3, 0.1, 0.3, 0.2, 0.4, 0.3, 0.5, 0.2, 0.5, 0.1, 0.8, 0.1, 0.8, 0.4, 0.0, 0.4}))
+  d.sublist("geometry")
+      .sublist("obstacles")
+      .sublist("house")
+      .set("points", list({0.3, 0.1, 0.5, 0.1, 0.5, 0.2, 0.4, 0.3, 0.3, 0.2}));
+  d.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("water")
+      .set("points", list({0.0, 0.0, 0.8, 0.0, 0.8, 0.1, 0.3, 0.1, 0.3, 0.2, 0.4,
+                           0.3, 0.5, 0.2, 0.5, 0.1, 0.8, 0.1, 0.8, 0.4, 0.0, 0.4}))
       .set("still water level", 0.37);
   // That polygon touches itself along y = 0.1 (x 0.5 to 0.8): rejected; use two polygons instead.
   EXPECT_THROW(trimps::validateCase(d, "test.yaml"), trimps::CaseError);
   d.sublist("geometry").remove("fluid polygons");
-  d.sublist("geometry").sublist("fluid polygons").sublist("left").set(
-      "points", list({0.0, 0.0, 0.8, 0.0, 0.8, 0.1, 0.5, 0.1, 0.3, 0.1, 0.3, 0.2, 0.4, 0.3, 0.4, 0.4, 0.0, 0.4}))
+  d.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("left")
+      .set("points", list({0.0, 0.0, 0.8, 0.0, 0.8, 0.1, 0.5, 0.1, 0.3, 0.1, 0.3, 0.2, 0.4, 0.3, 0.4, 0.4, 0.0, 0.4}))
       .set("still water level", 0.37);
-  d.sublist("geometry").sublist("fluid polygons").sublist("right").set(
-      "points", list({0.5, 0.1, 0.8, 0.1, 0.8, 0.4, 0.4, 0.4, 0.4, 0.3, 0.5, 0.2}))
+  d.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("right")
+      .set("points", list({0.5, 0.1, 0.8, 0.1, 0.8, 0.4, 0.4, 0.4, 0.4, 0.3, 0.5, 0.2}))
       .set("still water level", 0.37);
   expectFullDensity(d, 0.37, "house");
 }
@@ -318,8 +380,10 @@ TEST(Geometry, TheDensityCheckFailsWithoutDummyLayers) {
 TEST(Geometry, FacesOfSlopesAndObstacles) {
   Teuchos::ParameterList c = slopeCase(1.0);  // 45 degrees, 0.1 to 0.6
   c.sublist("geometry").sublist("obstacles").sublist("rock").set("points", list({0.03, 0.2, 0.06, 0.2, 0.06, 0.23}));
-  c.sublist("geometry").sublist("fluid polygons").sublist("water").set(
-      "points", list({0.0, 0.0, 0.6, 0.0, 0.6, 0.1, 0.0, 0.1}));
+  c.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("water")
+      .set("points", list({0.0, 0.0, 0.6, 0.0, 0.6, 0.1, 0.0, 0.1}));
   const auto validated = trimps::validateCase(c, "test.yaml");
   const auto faces = trimps::wallFaces(validated);
   ASSERT_EQ(faces.size(), 3u + 1u + 3u);
@@ -347,8 +411,12 @@ TEST(Geometry, ForceSensorOnASlopeCoversItsSurfaceLayer) {
   for (double rise : {1.0 / 20.0, 0.6, 1.0}) {
     Teuchos::ParameterList c = slopeCase(rise);
     const double x0 = 0.2, x1 = 0.5;
-    c.sublist("force sensors").sublist("f").set("x0", x0).set("y0", rise * (x0 - 0.1)).set("x1", x1).set(
-        "y1", rise * (x1 - 0.1));
+    c.sublist("force sensors")
+        .sublist("f")
+        .set("x0", x0)
+        .set("y0", rise * (x0 - 0.1))
+        .set("x1", x1)
+        .set("y1", rise * (x1 - 0.1));
     const auto validated = trimps::validateCase(c, "test.yaml");
     const auto host = trimps::copyToHost(trimps::buildInitialParticles(validated));
     trimps::Sensors sensors(validated, host, "test.yaml");
@@ -427,7 +495,10 @@ TEST(Geometry, BadGeometryIsRejected) {
 
   Teuchos::ParameterList o = tankCase(0.3, 0.3, 0.1, 0.1);
   o.sublist("geometry").sublist("obstacles").sublist("a").set("points", list({0.15, 0.15, 0.25, 0.15, 0.25, 0.25}));
-  o.sublist("geometry").sublist("obstacles").sublist("b").set("points", list({0.2, 0.1, 0.28, 0.1, 0.28, 0.2, 0.2, 0.2}));
+  o.sublist("geometry")
+      .sublist("obstacles")
+      .sublist("b")
+      .set("points", list({0.2, 0.1, 0.28, 0.1, 0.28, 0.2, 0.2, 0.2}));
   expectError(o, {"trimps/geometry/obstacles/b", "overlaps obstacle 'a'"});
   Teuchos::ParameterList o2 = tankCase(0.3, 0.3, 0.1, 0.1);
   o2.sublist("geometry").sublist("obstacles").sublist("a").set("points", list({0.15, 0.15, 0.25, 0.15, 0.25, 0.25}));
@@ -439,16 +510,32 @@ TEST(Geometry, BadGeometryIsRejected) {
   expectError(f, {"trimps/geometry/fluid polygons/p", "overlaps fluid block 'water'"});
   Teuchos::ParameterList f3 = tankCase(0.3, 0.3, 0.1, 0.1);
   // Upwards, fluid on the left (x < 0.2): everything right of it is behind the wall.
-  f3.sublist("geometry").sublist("walls").sublist("dam").set("points", list({0.2, 0.0, 0.2, 0.3})).set("fluid side", "left");
-  f3.sublist("geometry").sublist("fluid polygons").sublist("behind").set("points", list({0.22, 0.0, 0.3, 0.0, 0.3, 0.1}));
+  f3.sublist("geometry")
+      .sublist("walls")
+      .sublist("dam")
+      .set("points", list({0.2, 0.0, 0.2, 0.3}))
+      .set("fluid side", "left");
+  f3.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("behind")
+      .set("points", list({0.22, 0.0, 0.3, 0.0, 0.3, 0.1}));
   expectError(f3, {"trimps/geometry/fluid polygons/behind", "holds no fluid particle"});
   Teuchos::ParameterList f4 = tankCase(0.3, 0.3, 0.1, 0.1);
-  f4.sublist("geometry").sublist("fluid polygons").sublist("bow").set("points", list({0.15, 0.15, 0.25, 0.25, 0.25, 0.15, 0.15, 0.25}));
+  f4.sublist("geometry")
+      .sublist("fluid polygons")
+      .sublist("bow")
+      .set("points", list({0.15, 0.15, 0.25, 0.25, 0.25, 0.15, 0.15, 0.25}));
   expectError(f4, {"trimps/geometry/fluid polygons/bow/points", "intersects itself"});
 
   Teuchos::ParameterList none = baseCase();
   none.sublist("geometry").sublist("tank").set("enabled", false);
-  none.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.0).set("x max", 0.1).set("y min", 0.0).set("y max", 0.1);
+  none.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.0)
+      .set("x max", 0.1)
+      .set("y min", 0.0)
+      .set("y max", 0.1);
   expectError(none, {"trimps/geometry", "has no wall"});
   Teuchos::ParameterList dry = baseCase();
   dry.sublist("geometry").sublist("tank").set("x max", 0.1).set("height", 0.1);
@@ -481,10 +568,18 @@ TEST(Geometry, WallsOnlyCase) {
   Teuchos::ParameterList c = baseCase();
   c.sublist("geometry").sublist("tank").set("enabled", false);
   c.sublist("geometry").set("lattice origin", list({0.005, 0.0}));
-  c.sublist("geometry").sublist("walls").sublist("box").set("points", list({0.005, 0.0, 0.205, 0.0, 0.205, 0.2, 0.005, 0.2}))
+  c.sublist("geometry")
+      .sublist("walls")
+      .sublist("box")
+      .set("points", list({0.005, 0.0, 0.205, 0.0, 0.205, 0.2, 0.005, 0.2}))
       .set("closed", true);
-  c.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.005).set("x max", 0.205).set("y min", 0.0).set(
-      "y max", 0.1);
+  c.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.005)
+      .set("x max", 0.205)
+      .set("y min", 0.0)
+      .set("y max", 0.1);
   const auto p = generate(c);
   const Counts n = countsOf(p);
   EXPECT_EQ(n.fluid, 20 * 10);

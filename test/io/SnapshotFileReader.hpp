@@ -29,8 +29,7 @@ struct Dataset {
 };
 
 template <class Value>
-Dataset<Value> readDataset(const std::string& path, const char* name, hid_t expectedFileType,
-                           hid_t memoryType) {
+Dataset<Value> readDataset(const std::string& path, const char* name, hid_t expectedFileType, hid_t memoryType) {
   Dataset<Value> result;
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   EXPECT_GE(file, 0) << path;

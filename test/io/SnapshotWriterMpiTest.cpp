@@ -170,9 +170,8 @@ void expectIdentical(const Dataset<Value>& actual, const Dataset<Value>& expecte
 //! actual must have every documented file type, and expected's shapes and values.
 void expectIdentical(const SnapshotFile& actual, const SnapshotFile& expected) {
   EXPECT_TRUE(actual.coordinates.fileTypeMatches && actual.velocity.fileTypeMatches &&
-              actual.pressure.fileTypeMatches && actual.numberDensity.fileTypeMatches &&
-              actual.kind.fileTypeMatches && actual.freeSurface.fileTypeMatches &&
-              actual.connectivity.fileTypeMatches && actual.id.fileTypeMatches);
+              actual.pressure.fileTypeMatches && actual.numberDensity.fileTypeMatches && actual.kind.fileTypeMatches &&
+              actual.freeSurface.fileTypeMatches && actual.connectivity.fileTypeMatches && actual.id.fileTypeMatches);
   expectIdentical(actual.coordinates, expected.coordinates, "coordinates");
   expectIdentical(actual.velocity, expected.velocity, "velocity");
   expectIdentical(actual.pressure, expected.pressure, "pressure");
@@ -347,24 +346,26 @@ TEST_F(SnapshotWriterMpiTest, MisorderedBlocksThrowOnEveryRank) {
     SCOPED_TRACE("rank 1 holds ids smaller than rank 0's");
     firsts[0] = 100, lasts[0] = 200, firsts[1] = 0, lasts[1] = 100;
     const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
-    expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, 0.0); },
-                                                    "smallest id on rank 1, 0, is not larger than the largest "
-                                                    "id on rank 0, 199");
+    expectThrowsOnEveryRank<std::invalid_argument>(
+        *comm_, [&] { writer.write(block, 0.0); },
+        "smallest id on rank 1, 0, is not larger than the largest "
+        "id on rank 0, 199");
   }
   {
     SCOPED_TRACE("ranks 0 and 1 share an id");
     firsts[0] = 0, lasts[0] = 101, firsts[1] = 100, lasts[1] = 200;
     const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
-    expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, 0.0); },
-                                                    "not ordered by global id across ranks");
+    expectThrowsOnEveryRank<std::invalid_argument>(
+        *comm_, [&] { writer.write(block, 0.0); }, "not ordered by global id across ranks");
   }
   if (ranks_ >= 3) {
     SCOPED_TRACE("rank 2 holds ids smaller than rank 0's, with an empty rank 1 between them");
     firsts[0] = 100, lasts[0] = 200, firsts[1] = lasts[1] = 0, firsts[2] = 0, lasts[2] = 100;
     const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
-    expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, 0.0); },
-                                                    "smallest id on rank 2, 0, is not larger than the largest "
-                                                    "id on rank 0, 199");
+    expectThrowsOnEveryRank<std::invalid_argument>(
+        *comm_, [&] { writer.write(block, 0.0); },
+        "smallest id on rank 2, 0, is not larger than the largest "
+        "id on rank 0, 199");
   }
   EXPECT_EQ(writer.snapshotCount(), 0);
   comm_->barrier();
@@ -385,18 +386,21 @@ TEST_F(SnapshotWriterMpiTest, ABadTimeThrowsOnEveryRank) {
   const std::vector<long long> bounds = unevenBounds(ranks_);
   const trimps::HostParticles block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 3u), 0);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, nan); }, "is not finite");
-  expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, -inf); }, "is not finite");
+  expectThrowsOnEveryRank<std::invalid_argument>(
+      *comm_, [&] { writer.write(block, nan); }, "is not finite");
+  expectThrowsOnEveryRank<std::invalid_argument>(
+      *comm_, [&] { writer.write(block, -inf); }, "is not finite");
   {
     SCOPED_TRACE("a non-finite time on the last rank only");
     const double time = rank_ == ranks_ - 1 ? inf : 0.0;
-    expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, time); }, "is not finite");
+    expectThrowsOnEveryRank<std::invalid_argument>(
+        *comm_, [&] { writer.write(block, time); }, "is not finite");
   }
   if (ranks_ >= 2) {
     SCOPED_TRACE("rank 1's time differs");
     const double time = rank_ == 1 ? 1.0 : 0.0;
-    expectThrowsOnEveryRank<std::invalid_argument>(*comm_, [&] { writer.write(block, time); },
-                                                    "the time differs between ranks: 0 on rank 0, 1 on rank 1");
+    expectThrowsOnEveryRank<std::invalid_argument>(
+        *comm_, [&] { writer.write(block, time); }, "the time differs between ranks: 0 on rank 0, 1 on rank 1");
   }
   EXPECT_EQ(writer.snapshotCount(), 0);
   comm_->barrier();
@@ -432,8 +436,10 @@ TEST_F(SnapshotWriterMpiTest, AnHdf5FailureThrowsOnEveryRank) {
   const trimps::HostParticles block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 4u), 0);
   {
     const QuietHdf5 quiet;
-    expectThrowsOnEveryRank<std::runtime_error>(*comm_, [&] { writer.write(block, 0.0); }, "H5Fcreate");
-    expectThrowsOnEveryRank<std::runtime_error>(*comm_, [&] { writer.write(block, 0.0); }, writer.snapshotPath(0));
+    expectThrowsOnEveryRank<std::runtime_error>(
+        *comm_, [&] { writer.write(block, 0.0); }, "H5Fcreate");
+    expectThrowsOnEveryRank<std::runtime_error>(
+        *comm_, [&] { writer.write(block, 0.0); }, writer.snapshotPath(0));
   }
   EXPECT_EQ(writer.snapshotCount(), 0);
   comm_->barrier();

@@ -168,15 +168,13 @@ TEST_F(SnapshotWriterTest, XdmfListsEverySnapshotWithRelativePathsAndExactTimes)
 
   writer.write(makeParticles(6, 1), times[1]);
   const std::string xdmf = readText(writer.xdmfPath());
-  EXPECT_EQ(xmlAttributeValues(xdmf, "GridType"),
-            (std::vector<std::string>{"Collection", "Uniform", "Uniform"}));
+  EXPECT_EQ(xmlAttributeValues(xdmf, "GridType"), (std::vector<std::string>{"Collection", "Uniform", "Uniform"}));
   EXPECT_EQ(xmlAttributeValues(xdmf, "NumberOfElements"), (std::vector<std::string>{"5", "6"}));
   EXPECT_EQ(xmlAttributeValues(xdmf, "TopologyType"), (std::vector<std::string>{"Polyvertex", "Polyvertex"}));
   EXPECT_EQ(xmlAttributeValues(xdmf, "GeometryType"), (std::vector<std::string>{"XY", "XY"}));
   const std::vector<std::string> timeValues = xmlAttributeValues(xdmf, "Value");
   ASSERT_EQ(timeValues.size(), 2u);
-  for (int s = 0; s < 2; ++s)
-    EXPECT_EQ(bitsOf(std::strtod(timeValues[s].c_str(), nullptr)), bitsOf(times[s]));
+  for (int s = 0; s < 2; ++s) EXPECT_EQ(bitsOf(std::strtod(timeValues[s].c_str(), nullptr)), bitsOf(times[s]));
 
   const std::vector<std::string> attributes = xmlAttributeValues(xdmf, "Name");
   for (const char* name : {"pressure", "velocity", "number_density", "kind", "free_surface", "id"}) {
@@ -197,8 +195,7 @@ TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
   trimps::SnapshotWriter second((directory_ / "second").string(), comm());
   second.write(particles, 0.25);
 
-  const std::string firstBytes = readText(first.snapshotPath(0)),
-                    secondBytes = readText(second.snapshotPath(0));
+  const std::string firstBytes = readText(first.snapshotPath(0)), secondBytes = readText(second.snapshotPath(0));
   EXPECT_FALSE(firstBytes.empty());
   EXPECT_TRUE(firstBytes == secondBytes) << "snapshot files differ";
   EXPECT_EQ(readText(first.xdmfPath()), readText(second.xdmfPath()));
@@ -216,19 +213,15 @@ TEST_F(SnapshotWriterTest, WritesAnEmptyParticleSet) {
   empty.freeSurface = trimps::IntView::HostMirror("freeSurface", 0);
   empty.globalId = trimps::GlobalIdView::HostMirror("globalId", 0);
   writer.write(empty, 1.0);
-  const auto pressure =
-      readDataset<double>(writer.snapshotPath(1), "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+  const auto pressure = readDataset<double>(writer.snapshotPath(1), "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
   EXPECT_EQ(pressure.dims, std::vector<hsize_t>{0});
-  EXPECT_EQ(xmlAttributeValues(readText(writer.xdmfPath()), "NumberOfElements"),
-            (std::vector<std::string>{"1", "0"}));
+  EXPECT_EQ(xmlAttributeValues(readText(writer.xdmfPath()), "NumberOfElements"), (std::vector<std::string>{"1", "0"}));
 }
 
 TEST_F(SnapshotWriterTest, RefusesANonFiniteTime) {
   trimps::SnapshotWriter writer(directory_.string(), comm());
-  EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
-  EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::infinity()),
-               std::invalid_argument);
+  EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(writer.write(makeParticles(2, 0), std::numeric_limits<double>::infinity()), std::invalid_argument);
   EXPECT_EQ(writer.snapshotCount(), 0);
   EXPECT_FALSE(fs::exists(writer.snapshotPath(0)));
 }

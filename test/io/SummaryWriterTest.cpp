@@ -73,13 +73,11 @@ TEST(JsonValue, NestsWithIndentationOrCompactly) {
       JsonValue::object()
           .set("name", "dam break")
           .set("steps", 120)
-          .set("series",
-               JsonValue::array().push(1.5).push(JsonValue()).push(JsonValue::object().set("ok", true)))
+          .set("series", JsonValue::array().push(1.5).push(JsonValue()).push(JsonValue::object().set("ok", true)))
           .set("empty_object", JsonValue::object())
           .set("empty_array", JsonValue::array());
-  EXPECT_EQ(
-      value.dump(0),
-      R"({"name":"dam break","steps":120,"series":[1.5,null,{"ok":true}],"empty_object":{},"empty_array":[]})");
+  EXPECT_EQ(value.dump(0),
+            R"({"name":"dam break","steps":120,"series":[1.5,null,{"ok":true}],"empty_object":{},"empty_array":[]})");
   EXPECT_EQ(value.dump(), R"({
   "name": "dam break",
   "steps": 120,

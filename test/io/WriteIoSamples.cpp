@@ -116,11 +116,10 @@ void writeJsonSample(const std::string& path) {
                                .push(std::numeric_limits<long long>::min())
                                .push(std::size_t{42}))
           .set("flags", trimps::JsonValue::array().push(true).push(false).push(trimps::JsonValue()))
-          .set("nested",
-               trimps::JsonValue::object()
-                   .set("empty_object", trimps::JsonValue::object())
-                   .set("empty_array", trimps::JsonValue::array())
-                   .set("deep", trimps::JsonValue::array().push(trimps::JsonValue::object().set("x", 1)))));
+          .set("nested", trimps::JsonValue::object()
+                             .set("empty_object", trimps::JsonValue::object())
+                             .set("empty_array", trimps::JsonValue::array())
+                             .set("deep", trimps::JsonValue::array().push(trimps::JsonValue::object().set("x", 1)))));
 }
 
 }  // namespace

@@ -209,7 +209,8 @@ TEST(CellList, CandidatesGiveTheBlockWalkInItsOrder) {
   const VectorView v = toView(p);
   const int n = static_cast<int>(p.size());
   trimps::GlobalIdView key("key", n);
-  Kokkos::parallel_for(trimps::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) { key(i) = (7919LL * i) % 10007; });
+  Kokkos::parallel_for(
+      trimps::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) { key(i) = (7919LL * i) % 10007; });
   CellList queries, blocks;
   queries.build(v, 0.0084, n, key);
   blocks.build(v, 0.0084, 0, key);

@@ -128,14 +128,14 @@ TEST(ErrorCompensation, VanishesWithoutErrorAndPushesTowardsPressureMaximum) {
   const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
   const double n0 = k.numberDensity;
   const std::vector<EcsCase> cases = {
-      {n0, 0.0},           // 0: exact state
-      {n0, 5.0},           // 1: no density error
-      {1.03 * n0, 0.0},    // 2: no rate
-      {1.03 * n0, -4.0},   // 3: compressed, expanding: already corrected
-      {0.97 * n0, 4.0},    // 4: expanded, compressing
-      {1.02 * n0, 3.7},    // 5: compressed and compressing (the hand case)
-      {0.98 * n0, -2.0},   // 6: expanded and expanding (a wall particle)
-      {1.05 * n0, 9.0},    // 7: a dummy
+      {n0, 0.0},          // 0: exact state
+      {n0, 5.0},          // 1: no density error
+      {1.03 * n0, 0.0},   // 2: no rate
+      {1.03 * n0, -4.0},  // 3: compressed, expanding: already corrected
+      {0.97 * n0, 4.0},   // 4: expanded, compressing
+      {1.02 * n0, 3.7},   // 5: compressed and compressing (the hand case)
+      {0.98 * n0, -2.0},  // 6: expanded and expanding (a wall particle)
+      {1.05 * n0, 9.0},   // 7: a dummy
   };
   std::vector<double> n, rate, before;
   std::vector<int> kind;
@@ -179,7 +179,8 @@ TEST(ErrorCompensation, ReinforcesTheHigherOrderSourceOfACompressedCompressingBl
   // n by brute force (the kernel is tested in NumberDensityTest)
   std::vector<double> nHost(cloud.size(), 0.0);
   for (int i = 0; i < cloud.size(); ++i)
-    forEachNeighbourBruteForce(cloud, i, k.radius, [&](int, double, double, double r) { nHost[i] += kernel(r, k.radius); });
+    forEachNeighbourBruteForce(cloud, i, k.radius,
+                               [&](int, double, double, double r) { nHost[i] += kernel(r, k.radius); });
   Kokkos::deep_copy(n, toView(nHost));
   numberDensityRate(list, k, p.velocity, p.kind, rate);
   sourceHigherOrder(list, k, rho, dt, p.velocity, p.kind, source);

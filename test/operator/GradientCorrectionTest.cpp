@@ -174,9 +174,9 @@ TEST(GradientCorrection, DifferenceFormWithCorrectionIsExactForLinearFieldsOnJit
         scale += (std::abs(pressure[j]) + std::abs(pressure[i])) * kernel(r, k.radius) / r;
         ++terms;
       });
-      const double bound = 4.0 * (terms + 4) * kEps *
-                           (spaceDim / k.numberDensity * scale * infinityNorm(m) / spaceDim +
-                            conditionNumber(m) * gSize);
+      const double bound =
+          4.0 * (terms + 4) * kEps *
+          (spaceDim / k.numberDensity * scale * infinityNorm(m) / spaceDim + conditionNumber(m) * gSize);
       ASSERT_NEAR(corrected[i].x, gx, bound) << "r_e = " << reOverL0 << ", i = " << i;
       ASSERT_NEAR(corrected[i].y, gy, bound) << "r_e = " << reOverL0 << ", i = " << i;
       worstCorrected = std::max(worstCorrected, std::hypot(corrected[i].x - gx, corrected[i].y - gy) / gSize);
@@ -215,7 +215,7 @@ TEST(GradientCorrection, CollinearNeighboursFallBackToTheLatticeMatrix) {
     expectedFallback.push_back(cloud.add(0.3 + a * l0 * std::cos(angle), 0.1 + a * l0 * std::sin(angle), kFluid));
   expectedFallback.push_back(cloud.add(0.0, 0.3, kFluid));
   expectedFallback.push_back(cloud.add(0.7 * l0, 0.3 + 0.7 * l0, kWall));  // a fluid-wall pair
-  expectedFallback.push_back(cloud.add(0.5, 0.5, kFluid));                  // alone
+  expectedFallback.push_back(cloud.add(0.5, 0.5, kFluid));                 // alone
   const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
   const Corrected c = correctionOf(cloud, k);
   EXPECT_EQ(c.fallbacks, static_cast<int>(expectedFallback.size()));
@@ -307,9 +307,9 @@ TEST(GradientCorrection, BreaksMomentumConservationOfCmps) {
       differenceCorrected.add(ratio(GradientModel::Difference, true));
     }
   }
-  std::cout << "|sum grad p| / sum |grad p| on jittered blocks (0.2 l0): CMPS at most " << cmps.worst
-            << "; CMPS + GC " << cmpsCorrected.least << " to " << cmpsCorrected.worst << "; Difference + GC "
-            << differenceCorrected.least << " to " << differenceCorrected.worst << "\n";
+  std::cout << "|sum grad p| / sum |grad p| on jittered blocks (0.2 l0): CMPS at most " << cmps.worst << "; CMPS + GC "
+            << cmpsCorrected.least << " to " << cmpsCorrected.worst << "; Difference + GC " << differenceCorrected.least
+            << " to " << differenceCorrected.worst << "\n";
 }
 
 }  // namespace

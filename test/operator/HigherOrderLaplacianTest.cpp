@@ -172,8 +172,8 @@ TEST(HigherOrderLaplacian, AssembledRowsOfAQuadraticOnTheLattice) {
       const double F = k.radius * S / (2.0 * k.numberDensity);
       if (c == 2.0) {
         EXPECT_NEAR(expected, -4.0 * F, 1e-14 * 4.0 * F);
-        std::cout << "r_e = " << reOverL0 << " l0: HL(c = 2) of x^2 + y^2 on the lattice = " << -expected
-                  << " = 4 x " << F << " (the HS divergence factor r_e S / (2 n0))\n";
+        std::cout << "r_e = " << reOverL0 << " l0: HL(c = 2) of x^2 + y^2 on the lattice = " << -expected << " = 4 x "
+                  << F << " (the HS divergence factor r_e S / (2 n0))\n";
       }
       std::vector<double> p(h.cloud.size());
       for (int i = 0; i < h.cloud.size(); ++i) p[i] = h.cloud.x[i] * h.cloud.x[i] + h.cloud.y[i] * h.cloud.y[i];
@@ -293,7 +293,8 @@ TEST(HigherOrderLaplacian, EqualsHsDivergenceOfMpsGradientOnTheLattice) {
         const double hl = -ap[i];
         EXPECT_NEAR(divergence, hl, 1e-11 * std::abs(hl)) << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
         EXPECT_NEAR(hl, F * trueLaplacian, 1e-11 * std::abs(hl)) << "r_e = " << reOverL0;
-        worst = std::max({worst, std::abs(divergence - hl) / std::abs(hl), std::abs(hl - F * trueLaplacian) / std::abs(hl)});
+        worst = std::max(
+            {worst, std::abs(divergence - hl) / std::abs(hl), std::abs(hl - F * trueLaplacian) / std::abs(hl)});
         ++checked;
       }
     }

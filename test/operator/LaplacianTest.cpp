@@ -80,7 +80,8 @@ TEST(Laplacian, ExactForQuadraticsOnInteriorLatticeParticles) {
           });
           scale *= coefficient;
           const double bound = 4.0 * (terms + 4) * kEps * scale;
-          ASSERT_NEAR(lap[i], q.laplacian(), bound) << "r_e = " << reOverL0 << " l0, particle (" << a << ", " << b << ")";
+          ASSERT_NEAR(lap[i], q.laplacian(), bound)
+              << "r_e = " << reOverL0 << " l0, particle (" << a << ", " << b << ")";
           ++checked;
         }
       }

@@ -41,7 +41,8 @@ Shifted shift(const Cloud& cloud, const LatticeConstants& k, double l0, double d
   list.build(p.position, k.radius);
   VectorView dr("shift", cloud.size()), du("velocityChange", cloud.size());
   Shifted s;
-  s.report = shiftParticles(list, k, l0, kCoefficient, limit, dt, p.kind, toView(surface), p.velocity, p.position, dr, du);
+  s.report =
+      shiftParticles(list, k, l0, kCoefficient, limit, dt, p.kind, toView(surface), p.velocity, p.position, dr, du);
   s.position = toHost(p.position);
   s.velocity = toHost(p.velocity);
   s.shift = toHost(dr);
@@ -50,8 +51,8 @@ Shifted shift(const Cloud& cloud, const LatticeConstants& k, double l0, double d
 }
 
 // The shift of particle i as the header defines it, by brute force (before the cap).
-Vec2 bruteForceShift(const Cloud& cloud, const LatticeConstants& k, double l0, double dt, const std::vector<int>& surface,
-                     int i, bool& nearSurface, Vec2& F) {
+Vec2 bruteForceShift(const Cloud& cloud, const LatticeConstants& k, double l0, double dt,
+                     const std::vector<int>& surface, int i, bool& nearSurface, Vec2& F) {
   double cx = 0.0, cy = 0.0;
   F = {0.0, 0.0};
   nearSurface = surface[i] != 0;
@@ -108,7 +109,8 @@ TEST(ParticleShifting, ZeroOnAPerfectLatticeInterior) {
         continue;
       }
       const double bound = D * 4.0 * (48 + 4) * kEps * termSize(cloud, k, i) * (1.0 + 0.2 / l0);
-      EXPECT_LT(std::hypot(s.shift[i].x, s.shift[i].y), bound) << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
+      EXPECT_LT(std::hypot(s.shift[i].x, s.shift[i].y), bound)
+          << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
       EXPECT_EQ(s.velocity[i].x, cloud.u[i]);
       EXPECT_EQ(s.velocity[i].y, cloud.v[i]);
       worst = std::max(worst, std::hypot(s.shift[i].x, s.shift[i].y));
@@ -123,8 +125,8 @@ TEST(ParticleShifting, ZeroOnAPerfectLatticeInterior) {
 //! (uniform velocity 0.5 m/s, dt = 1e-3 s, r_e = 2.1 l0) is shifted back towards its site: the
 //! shift is opposite to the displacement (cosine < -0.9: the lattice is not isotropic, so not
 //! exactly antiparallel; measured -0.992, printed), shorter than the displacement and below the
-//! limit 0.1 l0 (measured 0.045 l0). With ten times the speed the same shift is capped: its length is the limit (to round-off,
-//! 1e-14 relative) and the report's largest shift equals it.
+//! limit 0.1 l0 (measured 0.045 l0). With ten times the speed the same shift is capped: its length
+//! is the limit (to round-off, 1e-14 relative) and the report's largest shift equals it.
 TEST(ParticleShifting, MovesADisplacedParticleBackTowardsItsSite) {
   const double l0 = 0.01, dt = 1e-3;
   const int side = 11;
@@ -243,8 +245,8 @@ TEST(ParticleShifting, MatchesTheDefinitionAndIsTangentialNearTheSurface) {
       e.x *= kLimit * l0 / length;
       e.y *= kLimit * l0 / length;
     }
-    const double bound = 1e-12 * kCoefficient * l0 * std::hypot(cloud.u[i], cloud.v[i]) * dt / k.numberDensity *
-                         termSize(cloud, k, i);
+    const double bound =
+        1e-12 * kCoefficient * l0 * std::hypot(cloud.u[i], cloud.v[i]) * dt / k.numberDensity * termSize(cloud, k, i);
     EXPECT_NEAR(s.shift[i].x, e.x, bound) << i;
     EXPECT_NEAR(s.shift[i].y, e.y, bound) << i;
     if (nearSurface) {
@@ -314,17 +316,18 @@ Cloud latticeWithInterstitialWalls(int nx, int ny, double l0, double x0, double 
 //! shear, rotation and unequal diagonal) on particles whose fluid neighbourhood is a complete
 //! lattice one: u_new = G (r + dr). The shifts come from wall particles at interstitial points
 //! (latticeWithInterstitialWalls), up to 0.07 l0 (checked: at least 20 interior particles move by
-//! more than 0.01 l0; measured 57 at r_e = 2.1 l0, 28 at 3.1 l0), for r_e = 2.1 and 3.1 l0. Tolerance: the estimator sums N terms of
-//! size |G| l0 (u_j - u_i, rounded by eps |u|) times s |r|, so its relative error is
-//! ~4 (N + 4) eps (1 + |u| / (|G| l0)); times |G| |dr|, plus the rounding of u + du (4 eps |u|).
+//! more than 0.01 l0; measured 57 at r_e = 2.1 l0, 28 at 3.1 l0), for r_e = 2.1 and 3.1 l0.
+//! Tolerance: the estimator sums N terms of size |G| l0 (u_j - u_i, rounded by eps |u|) times s |r|,
+//! so its relative error is ~4 (N + 4) eps (1 + |u| / (|G| l0)); times |G| |dr|, plus the rounding
+//! of u + du (4 eps |u|).
 //! The bound is ~2e-15 m/s here, while du itself is ~1e-3 m/s: a wrong normalisation (n0 instead of
 //! the weight sum, no factor d) or a transposed gradient is an O(1) error of du, twelve orders above.
 TEST(ParticleShifting, VelocityCorrectionIsExactForALinearFieldOnALattice) {
   const double l0 = 0.01, dt = 1e-3;
   const int side = 17;
   const double gxx = 3.0, gxy = -1.2, gyx = 2.1, gyy = 1.0;
-  const std::vector<std::pair<double, double>> walls = {{5.5, 5.5},  {8.5, 7.5},  {10.5, 10.5}, {6.5, 11.5},
-                                                        {11.5, 5.5}, {4.5, 8.5}, {12.5, 9.5},   {8.5, 12.5}};
+  const std::vector<std::pair<double, double>> walls = {{5.5, 5.5},  {8.5, 7.5}, {10.5, 10.5}, {6.5, 11.5},
+                                                        {11.5, 5.5}, {4.5, 8.5}, {12.5, 9.5},  {8.5, 12.5}};
   for (const double reOverL0 : {2.1, 3.1}) {
     const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
     Cloud cloud = latticeWithInterstitialWalls(side, side, l0, 0.03, 0.02, walls);
@@ -343,10 +346,12 @@ TEST(ParticleShifting, VelocityCorrectionIsExactForALinearFieldOnALattice) {
         const Vec2 dr = s.shift[i];
         const double x = cloud.x[i] + dr.x, y = cloud.y[i] + dr.y;
         const double speed = std::hypot(cloud.u[i], cloud.v[i]);
-        const double bound = 4.0 * (48 + 4) * kEps * (1.0 + speed / (gNorm * l0)) * gNorm * std::hypot(dr.x, dr.y) +
-                             4.0 * kEps * speed;
-        EXPECT_NEAR(s.velocity[i].x, gxx * x + gxy * y, bound) << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
-        EXPECT_NEAR(s.velocity[i].y, gyx * x + gyy * y, bound) << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
+        const double bound =
+            4.0 * (48 + 4) * kEps * (1.0 + speed / (gNorm * l0)) * gNorm * std::hypot(dr.x, dr.y) + 4.0 * kEps * speed;
+        EXPECT_NEAR(s.velocity[i].x, gxx * x + gxy * y, bound)
+            << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
+        EXPECT_NEAR(s.velocity[i].y, gyx * x + gyy * y, bound)
+            << "r_e = " << reOverL0 << ", (" << a << ", " << b << ")";
         significant += std::hypot(dr.x, dr.y) > 0.01 * l0;
         largest = std::max(largest, std::hypot(dr.x, dr.y));
       }
@@ -384,8 +389,8 @@ TEST(ParticleShifting, VelocityCorrectionIsExactOnAOneSidedLattice) {
     ASSERT_GT(std::hypot(dr.x, dr.y), 1e-4 * l0);
     const Vec2 exact{gxx * dr.x + gxy * dr.y, gyx * dr.x + gyy * dr.y};
     const double error = std::hypot(s.velocityChange[i].x - exact.x, s.velocityChange[i].y - exact.y);
-    std::cout << "top row, column " << a << ": shift (" << dr.x / l0 << ", " << dr.y / l0 << ") l0, relative error of du "
-              << error / std::hypot(exact.x, exact.y) << "\n";
+    std::cout << "top row, column " << a << ": shift (" << dr.x / l0 << ", " << dr.y / l0
+              << ") l0, relative error of du " << error / std::hypot(exact.x, exact.y) << "\n";
     EXPECT_LT(error, 1e-10 * std::hypot(exact.x, exact.y));
   }
 }

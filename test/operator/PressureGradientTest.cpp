@@ -141,8 +141,10 @@ TEST(PressureGradient, NeighbourhoodMinimumCmpsVanishesForLinearFields) {
         ASSERT_NEAR(result.gradient[i].y, 0.0, bound) << "r_e = " << reOverL0 << ", i = " << i;
       }
     }
-    const int edge = (side - 1 - reach) * side + side / 2;  // reach rows below the top: its upper neighbours have truncated neighbourhoods
-    EXPECT_GT(std::abs(result.gradient[edge].y), 1.0) << "r_e = " << reOverL0;  // measured 75 Pa/m at r_e = 2.1 l0, round-off ~1e-10
+    // reach rows below the top: its upper neighbours have truncated neighbourhoods
+    const int edge = (side - 1 - reach) * side + side / 2;
+    // measured 75 Pa/m at r_e = 2.1 l0, round-off ~1e-10
+    EXPECT_GT(std::abs(result.gradient[edge].y), 1.0) << "r_e = " << reOverL0;
   }
 }
 
@@ -288,8 +290,7 @@ TEST(PressureGradient, CmpsConservesMomentumOnDisorderedParticlesMpsDoesNot) {
         const double ratio = std::hypot(sx, sy) / magnitude;
         SCOPED_TRACE("seed " + std::to_string(seed) + ", r_e = " + std::to_string(reOverL0) + ", model " +
                      (v.model == GradientModel::CMPS ? "CMPS" : "MPS") +
-                     (v.minimum == CmpsMinimum::Global ? " global" : " neighbourhood") +
-                     (v.clamp ? " clamped" : ""));
+                     (v.minimum == CmpsMinimum::Global ? " global" : " neighbourhood") + (v.clamp ? " clamped" : ""));
         ASSERT_GT(magnitude, 0.0);
         worst[v.model == GradientModel::CMPS ? 0 : 1] =
             v.model == GradientModel::CMPS ? std::max(worst[0], ratio) : std::min(worst[1], ratio);

@@ -115,9 +115,9 @@ TEST(SurfaceAsymmetry, AuxiliaryVectorMatchesBruteForceAndItsFlatSurfaceValue) {
 //! (printed with their n and |F|); see WallVerdict below. Integer comparisons, and the fluid's
 //! numbers are far from the thresholds (0.64, 0.92 vs 0.97; 1.00, 0.25 vs 0.5).
 struct WallVerdict {
-  int row;           // above the top fluid row (0: the water line)
-  int column;        // 0: the inner wall column (next to the fluid), 1: the outer one
-  int byAsymmetry;   // expected flag
+  int row;          // above the top fluid row (0: the water line)
+  int column;       // 0: the inner wall column (next to the fluid), 1: the outer one
+  int byAsymmetry;  // expected flag
 };
 
 TEST(SurfaceAsymmetry, FlagsOnlyTheTopRowOfStillWater) {
@@ -173,7 +173,8 @@ TEST(SurfaceAsymmetry, FlagsOnlyTheTopRowOfStillWater) {
     for (const WallVerdict& w : walls)
       for (const WallVerdict& e : expected)
         if (w.row == e.row && w.column == e.column) {
-          EXPECT_EQ(w.byAsymmetry, e.byAsymmetry) << "wallAbove " << wallAbove << ", row +" << w.row << ", column " << w.column;
+          EXPECT_EQ(w.byAsymmetry, e.byAsymmetry)
+              << "wallAbove " << wallAbove << ", row +" << w.row << ", column " << w.column;
           ++matched;
         }
     EXPECT_EQ(matched, static_cast<int>(walls.size()));

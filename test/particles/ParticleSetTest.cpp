@@ -8,8 +8,8 @@
 
 namespace {
 
-using trimps::ParticleKind;
 using trimps::kindCode;
+using trimps::ParticleKind;
 
 //! A new set is zero-initialised in every field (the documented contract the driver relies on
 //! when it fills only some fields), and copyToHost reproduces what was written.

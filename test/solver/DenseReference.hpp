@@ -40,7 +40,8 @@ inline DenseSystem referenceSystem(const Cloud& c, const std::vector<int>& freeS
                                    const std::vector<double>& source, const MpsParameters& parameters, double dt) {
   DenseSystem s;
   const double re = parameters.laplacianKernel.radius;
-  const double coupling = 2.0 * spaceDim / (parameters.laplacianKernel.lambda * parameters.laplacianKernel.numberDensity);
+  const double coupling =
+      2.0 * spaceDim / (parameters.laplacianKernel.lambda * parameters.laplacianKernel.numberDensity);
   s.unknownOfParticle.assign(c.size(), -1);
   for (int i = 0; i < c.size(); ++i) {
     if (carriesPressure(c.kind[i])) {
@@ -235,14 +236,15 @@ inline Teuchos::RCP<Vector> distribute(const Teuchos::RCP<const Map>& map, const
                                        const DenseSystem& reference, const std::vector<double>& values) {
   auto v = Teuchos::rcp(new Vector(map));
   auto h = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t k = 0; k < map->getNodeNumElements(); ++k) h(k, 0) = values[reference.unknownOfParticle[particles.row[k]]];
+  for (size_t k = 0; k < map->getNodeNumElements(); ++k)
+    h(k, 0) = values[reference.unknownOfParticle[particles.row[k]]];
   return v;
 }
 
 //! Collective: a distributed vector (local row k = particle particles.row[k]) gathered into the
 //! reference's unknown order on every rank.
-inline std::vector<double> gatherVector(const Vector& v, const UnknownParticles& particles, const DenseSystem& reference,
-                                        const Comm& comm) {
+inline std::vector<double> gatherVector(const Vector& v, const UnknownParticles& particles,
+                                        const DenseSystem& reference, const Comm& comm) {
   std::vector<double> local(reference.n, 0.0), global(reference.n, 0.0);
   auto h = v.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (size_t k = 0; k < v.getMap()->getNodeNumElements(); ++k)

@@ -157,7 +157,7 @@ TEST(PoissonSystem, NumbersFluidAndWallParticles) {
       continue;
     }
     if (i < a.local.numOwned) EXPECT_EQ(unknownOf[i], nextRow++) << g;  // owned unknowns: rows in local order
-    else EXPECT_EQ(unknownOf[i], nextColumn++) << g;  // ghost unknowns: columns after the owned ones
+    else EXPECT_EQ(unknownOf[i], nextColumn++) << g;                    // ghost unknowns: columns after the owned ones
   }
   EXPECT_EQ(nextRow, numRows);
   EXPECT_EQ(static_cast<int>(columnMap->getNodeNumElements()), nextColumn);
@@ -169,7 +169,8 @@ TEST(PoissonSystem, NumbersFluidAndWallParticles) {
   for (long long g = 0, next = 0; g < particles; ++g)
     if (carriesPressure(a.scene.cloud.kind[g])) indexOfId[g] = next++;
   for (int i = 0; i < a.local.particles.size(); ++i)
-    if (unknownOf[i] >= 0) EXPECT_EQ(columnMap->getGlobalElement(unknownOf[i]), indexOfId[a.local.ids[i]]) << a.local.ids[i];
+    if (unknownOf[i] >= 0)
+      EXPECT_EQ(columnMap->getGlobalElement(unknownOf[i]), indexOfId[a.local.ids[i]]) << a.local.ids[i];
 
   // every pressure particle has one row; the column of every local copy (owned or ghost) of a
   // particle has the global index of that particle's row on its owner
@@ -501,7 +502,8 @@ TEST(PoissonSystem, InitialGuessAndScatterRoundTrip) {
   long long ghostsChecked = 0;
   for (int i = 0; i < local; ++i) {
     const long long g = l.ids[i];
-    const double expected = (!carriesPressure(a.scene.cloud.kind[g]) || dirichlet[g]) ? 0.0 : 1000.0 + static_cast<double>(g);
+    const double expected =
+        (!carriesPressure(a.scene.cloud.kind[g]) || dirichlet[g]) ? 0.0 : 1000.0 + static_cast<double>(g);
     EXPECT_EQ(back[i], expected) << (i < l.numOwned ? "owned " : "ghost ") << g;
     if (i >= l.numOwned && expected != 0.0) ++ghostsChecked;
   }

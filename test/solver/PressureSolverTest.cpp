@@ -20,8 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <iostream>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -40,8 +40,8 @@ Teuchos::RCP<const Comm> selfComm() { return Teuchos::rcp(new Teuchos::MpiComm<i
 
 struct Solved {
   SolveReport report;
-  std::vector<double> pressure;  // per particle (global id), gathered from the owners, on every rank
-  long long ghostMismatches = 0; // ghosts (all ranks) whose scattered pressure differs from the owner's
+  std::vector<double> pressure;   // per particle (global id), gathered from the owners, on every rank
+  long long ghostMismatches = 0;  // ghosts (all ranks) whose scattered pressure differs from the owner's
 };
 
 // The default MueLu list with a small coarse size, so that the tank gets a multilevel hierarchy.
@@ -74,7 +74,8 @@ Solved solveTank(const TankScene& scene, const Teuchos::RCP<const Comm>& comm, d
   belos.set("Convergence Tolerance", tolerance);
   PressureSolver solver(belos, muelu);
   system.solution()->putScalar(0.0);
-  const SolveReport report = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  const SolveReport report =
+      solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ScalarView pressure("pressure", l.particles.size());
   Kokkos::deep_copy(pressure, -1.0);
   system.scatterSolution(pressure);
@@ -117,7 +118,7 @@ TEST(PressureSolver, SolvesToTheBelosToleranceWithTheReportedTrueResidual) {
     EXPECT_EQ(s.ghostMismatches, 0);
     if (worldComm()->getRank() == 0)
       std::cout << "tolerance " << tolerance << ": " << s.report.iterations << " iterations, reported residual "
-              << s.report.relativeResidual << ", recomputed " << mine << "\n";
+                << s.report.relativeResidual << ", recomputed " << mine << "\n";
   }
 }
 
@@ -146,7 +147,7 @@ TEST(PressureSolver, AgreesWithDenseDirectSolveOnAnyRankCount) {
   const double bound = 2.0 * inverse * norm2(residual) + 1e-12 * norm2(exact);
   if (worldComm()->getRank() == 0)
     std::cout << "||x - x_dense|| = " << norm2(error) << ", bound " << bound << ", ||x_dense|| = " << norm2(exact)
-            << ", ||A^-1|| ~ " << inverse << ", ranks " << worldComm()->getSize() << "\n";
+              << ", ||A^-1|| ~ " << inverse << ", ranks " << worldComm()->getSize() << "\n";
   EXPECT_LE(norm2(error), bound);
   EXPECT_LT(norm2(error), 1e-6 * norm2(exact));  // and it is a meaningful agreement
   for (int i = 0; i < scene.cloud.size(); ++i)
@@ -174,8 +175,9 @@ TEST(PressureSolver, DistributedSolveMatchesSingleRankSolve) {
   const std::vector<double> xw = unknownsOf(dense, world.pressure), xs = unknownsOf(dense, self.pressure);
   std::vector<double> difference(dense.n);
   for (int i = 0; i < dense.n; ++i) difference[i] = xw[i] - xs[i];
-  const double bound = 2.0 * inverse * norm2(dense.rhs) * (world.report.relativeResidual + self.report.relativeResidual) +
-                       1e-13 * norm2(xs);
+  const double bound =
+      2.0 * inverse * norm2(dense.rhs) * (world.report.relativeResidual + self.report.relativeResidual) +
+      1e-13 * norm2(xs);
   EXPECT_LE(norm2(difference), bound);
 
   EXPECT_EQ(world.ghostMismatches, 0);
@@ -212,8 +214,10 @@ TEST(PressureSolver, DefaultParametersSolveSmallSystems) {
   const Teuchos::ParameterList defaults = defaultMueLuParameters();
   ASSERT_LE(dense.n, defaults.get<int>("coarse: max size"))
       << "the default coarse size no longer makes the tank a one-level problem: enlarge the check";
-  const Solved s = solveTank(scene, worldComm(), defaultBelosParameters().get<double>("Convergence Tolerance"), defaults);
-  EXPECT_TRUE(s.report.converged) << s.report.iterations << " iterations, relative residual " << s.report.relativeResidual;
+  const Solved s =
+      solveTank(scene, worldComm(), defaultBelosParameters().get<double>("Convergence Tolerance"), defaults);
+  EXPECT_TRUE(s.report.converged) << s.report.iterations << " iterations, relative residual "
+                                  << s.report.relativeResidual;
   EXPECT_LE(s.report.relativeResidual, 1e-8);
   EXPECT_LE(relativeResidual(dense, unknownsOf(dense, s.pressure)), 1e-8);
   if (worldComm()->getSize() == 1) {
@@ -368,7 +372,8 @@ TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
   PressureSolver solver(belos, multilevelMueLuParameters());
   system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.solution()->putScalar(0.0);
-  const SolveReport first = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  const SolveReport first =
+      solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ASSERT_TRUE(first.converged);
   const DenseSystem before = referenceSystem(scene.cloud, scene.freeSurface, scene.source, scene.parameters, scene.dt);
 
@@ -397,7 +402,8 @@ TEST(PressureSolver, ReusedSolverSolvesAChangedSystem) {
   setUpLocal(l, scene.parameters, scene.freeSurface, scene.source);
   system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.setInitialGuess(ScalarView("zero", l.particles.size()));
-  const SolveReport second = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  const SolveReport second =
+      solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ASSERT_TRUE(second.converged);
   EXPECT_LE(second.relativeResidual, 1e-10);
   if (worldComm()->getRank() == 0)
@@ -438,7 +444,8 @@ TEST(PressureSolver, ReusedSolverSolvesASystemOnANewRowMap) {
     const LocalScene l = distributeScene(*scene, worldComm());
     system.assemble(l.list, l.particles, l.halo(), l.source, scene->parameters, scene->dt);
     system.solution()->putScalar(0.0);
-    const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+    const SolveReport r =
+        solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
     EXPECT_TRUE(r.converged) << scene->cloud.size() << " particles: " << r.iterations << " iterations, residual "
                              << r.relativeResidual;
     EXPECT_LE(r.relativeResidual, 1e-10);
@@ -446,7 +453,8 @@ TEST(PressureSolver, ReusedSolverSolvesASystemOnANewRowMap) {
     system.scatterSolution(pressure);
     const Solved solved = gatherSolution(*worldComm(), l, pressure, scene->cloud.size());
     EXPECT_EQ(solved.ghostMismatches, 0);
-    const DenseSystem dense = referenceSystem(scene->cloud, scene->freeSurface, scene->source, scene->parameters, scene->dt);
+    const DenseSystem dense =
+        referenceSystem(scene->cloud, scene->freeSurface, scene->source, scene->parameters, scene->dt);
     const ErrorAndBound e = errorAgainstDense(dense, solved.pressure);
     EXPECT_LE(e.error, e.bound) << scene->cloud.size() << " particles";
     EXPECT_LT(e.error, 1e-6 * e.exact) << scene->cloud.size() << " particles";
@@ -479,7 +487,8 @@ TEST(PressureSolver, ReusedHierarchySolvesAfterMigration) {
   LocalScene l = distributeScene(scene, worldComm());
   system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.solution()->putScalar(0.0);
-  const SolveReport built = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  const SolveReport built =
+      solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   ASSERT_TRUE(built.converged);
   EXPECT_TRUE(built.preconditionerBuilt);
 
@@ -497,7 +506,8 @@ TEST(PressureSolver, ReusedHierarchySolvesAfterMigration) {
   setUpLocal(l, scene.parameters, scene.freeSurface, scene.source);
   system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
   system.solution()->putScalar(0.0);
-  const SolveReport reused = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+  const SolveReport reused =
+      solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
   EXPECT_FALSE(reused.preconditionerBuilt);
   EXPECT_EQ(reused.setups, 0);
   ASSERT_TRUE(reused.converged) << reused.iterations << " iterations, residual " << reused.relativeResidual;
@@ -530,7 +540,8 @@ TEST(PressureSolver, HoldsNoMatrixButTheOneItsHierarchyWasBuiltFor) {
   PoissonSystem system(worldComm());
   auto assembleAndSolve = [&] {
     system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
-    const SolveReport r = solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
+    const SolveReport r =
+        solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates());
     EXPECT_TRUE(r.converged);
     return std::make_pair(Teuchos::RCP<const CrsMatrix>(system.matrix()), r.preconditionerBuilt);
   };
@@ -589,7 +600,8 @@ TEST(PressureSolver, FailedSolveWithAReusedHierarchyIsRedoneWithANewOne) {
     const LocalScene l = distributeScene(scene, worldComm());
     system.assemble(l.list, l.particles, l.halo(), l.source, scene.parameters, scene.dt);
     system.solution()->putScalar(0.0);
-    ASSERT_TRUE(solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates()).converged);
+    ASSERT_TRUE(
+        solver.solve(system.matrix(), system.rightHandSide(), system.solution(), system.coordinates()).converged);
   }
   const LocalScene l = distributeScene(movedScene, worldComm());
   system.assemble(l.list, l.particles, l.halo(), l.source, movedScene.parameters, movedScene.dt);

@@ -98,9 +98,9 @@ inline std::vector<long long> globalIdsOf(const ParticleSet& p) {
 struct LocalScene {
   std::shared_ptr<DistributedParticles> distributed;  // null when the particles are not distributed
   std::shared_ptr<Halo> trivialHalo;                  // the halo when they are not
-  ParticleSet particles;  // owned (0..numOwned-1), then ghosts
-  CellList list;          // all local particles binned, the owned ones the queries
-  ScalarView source;      // owned: the scene's source by global id; ghosts: NaN (must not be read)
+  ParticleSet particles;                              // owned (0..numOwned-1), then ghosts
+  CellList list;                                      // all local particles binned, the owned ones the queries
+  ScalarView source;           // owned: the scene's source by global id; ghosts: NaN (must not be read)
   std::vector<long long> ids;  // global id of each local particle
   int numOwned = 0;
   const Halo& halo() const { return distributed ? distributed->halo() : *trivialHalo; }
@@ -148,8 +148,8 @@ inline LocalScene distributeScene(const TankScene& scene, const Teuchos::RCP<con
 inline LocalScene undistributedScene(const TankScene& scene, const Teuchos::RCP<const Comm>& selfComm) {
   LocalScene l;
   l.particles = scene.particles;
-  l.trivialHalo = std::make_shared<Halo>(selfComm, globalIdsOf(scene.particles), std::vector<long long>{},
-                                         std::vector<int>{});
+  l.trivialHalo =
+      std::make_shared<Halo>(selfComm, globalIdsOf(scene.particles), std::vector<long long>{}, std::vector<int>{});
   setUpLocal(l, scene.parameters, scene.freeSurface, scene.source);
   return l;
 }

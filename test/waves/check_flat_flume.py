@@ -84,7 +84,8 @@ def main():
             failures.append(f"median period over 2-5 depths {period:.4f} s, not within "
                             f"{args.period:.0%} of {flume.period} s")
         k = fit["wave_number"]
-        print(f"exponential fit over 2-5 depths: H0 = {fit['paddle_height']:.5f} m ({fit['paddle_height'] / flume.height:.3f} "
+        print(f"exponential fit over 2-5 depths: H0 = {fit['paddle_height']:.5f} m "
+              f"({fit['paddle_height'] / flume.height:.3f} "
               f"of theory {flume.height} m), decay kappa = {fit['decay']:.3f} /m; wavenumber {k:.3f} /m "
               f"({k / flume.k:.3f} of theory {flume.k:.3f} /m)")
         if abs(k / flume.k - 1.0) > args.wavenumber:

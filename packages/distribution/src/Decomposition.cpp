@@ -62,8 +62,7 @@ double ParticleWeights::of(int kind) const {
 
 Decomposition::Decomposition() : boxes_{wholePlane()} {}
 
-Decomposition Decomposition::partition(const ParticleSet& particles, const ParticleWeights& weights,
-                                       const Comm& comm) {
+Decomposition Decomposition::partition(const ParticleSet& particles, const ParticleWeights& weights, const Comm& comm) {
   const int ranks = comm.getSize();
   Decomposition result;
   if (ranks == 1) return result;

@@ -29,8 +29,8 @@ struct Record {
 constexpr size_t valuesPerRecord = 10;
 
 Record recordOf(const ParticleSet& p, int i, int sender) {
-  return Record{p.position(i, 0), p.position(i, 1), p.velocity(i, 0), p.velocity(i, 1), p.pressure(i),
-                p.numberDensity(i), p.kind(i), p.freeSurface(i), p.globalId(i), sender};
+  return Record{p.position(i, 0),   p.position(i, 1), p.velocity(i, 0), p.velocity(i, 1), p.pressure(i),
+                p.numberDensity(i), p.kind(i),        p.freeSurface(i), p.globalId(i),    sender};
 }
 
 void pack(const Record& r, double* out) {
@@ -47,8 +47,16 @@ void pack(const Record& r, double* out) {
 }
 
 Record unpack(const double* in) {
-  return Record{in[0], in[1], in[2], in[3], in[4], in[5], static_cast<int>(in[6]), static_cast<int>(in[7]),
-                static_cast<long long>(in[8]), static_cast<int>(in[9])};
+  return Record{in[0],
+                in[1],
+                in[2],
+                in[3],
+                in[4],
+                in[5],
+                static_cast<int>(in[6]),
+                static_cast<int>(in[7]),
+                static_cast<long long>(in[8]),
+                static_cast<int>(in[9])};
 }
 
 void store(const Record& r, ParticleSet& p, int i) {
@@ -101,7 +109,8 @@ DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<
       const long long id = all.globalId(i);
       if (id < 0 || id >= n || seen[id]) {
         std::ostringstream msg;
-        msg << "DistributedParticles: global ids must be 0.." << n - 1 << ", each once; particle " << i << " has " << id;
+        msg << "DistributedParticles: global ids must be 0.." << n - 1 << ", each once; particle " << i << " has "
+            << id;
         throw std::invalid_argument(msg.str());
       }
       seen[id] = 1;

@@ -37,7 +37,8 @@ void Halo::exchange(int columns, Pack&& pack, Unpack&& unpack) const {
 }
 
 void Halo::refresh(const ScalarView& field) const {
-  exchange(1, [&](auto& s, int i) { s(i, 0) = field(i); }, [&](auto& t, int i) { field(i) = t(i, 0); });
+  exchange(
+      1, [&](auto& s, int i) { s(i, 0) = field(i); }, [&](auto& t, int i) { field(i) = t(i, 0); });
 }
 
 void Halo::refresh(const IntView& field) const {
@@ -48,8 +49,13 @@ void Halo::refresh(const IntView& field) const {
 
 void Halo::refresh(const VectorView& field) const {
   exchange(
-      spaceDim, [&](auto& s, int i) { for (int d = 0; d < spaceDim; ++d) s(i, d) = field(i, d); },
-      [&](auto& t, int i) { for (int d = 0; d < spaceDim; ++d) field(i, d) = t(i, d); });
+      spaceDim,
+      [&](auto& s, int i) {
+        for (int d = 0; d < spaceDim; ++d) s(i, d) = field(i, d);
+      },
+      [&](auto& t, int i) {
+        for (int d = 0; d < spaceDim; ++d) field(i, d) = t(i, d);
+      });
 }
 
 void Halo::refresh(const VectorView& first, const VectorView& second) const {

@@ -66,8 +66,7 @@ void CellList::build(const VectorView& position, double cellSize, int numQueries
   const BoundingBox box = boundingBox(position);
   if (box.nonFinite > 0) {
     std::ostringstream msg;
-    msg << "CellList::build: " << box.nonFinite
-        << " particle(s) have a non-finite position (the run has blown up)";
+    msg << "CellList::build: " << box.nonFinite << " particle(s) have a non-finite position (the run has blown up)";
     throw std::runtime_error(msg.str());
   }
   originCellX_ = static_cast<long long>(std::floor(box.minX * inverseCellSize_));
@@ -101,8 +100,7 @@ void CellList::build(const VectorView& position, double cellSize, int numQueries
   cellOffset_ = IntView("trimps::CellList::cellOffset", numCells + 1);
   const IntView offset = cellOffset_;
   Kokkos::parallel_scan(
-      "trimps::CellList::Scan", RangePolicy(0, numCells),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
+      "trimps::CellList::Scan", RangePolicy(0, numCells), KOKKOS_LAMBDA(const int c, int& running, const bool final) {
         running += cellCount(c);
         if (final) offset(c + 1) = running;
       });
@@ -146,7 +144,8 @@ void CellList::buildCandidates() {
   Kokkos::parallel_for(
       "trimps::CellList::CountCandidates", RangePolicy(0, numQueries), KOKKOS_LAMBDA(const int i) {
         int count = 0;
-        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2, [&](int, double, double, double) { ++count; });
+        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2,
+                            [&](int, double, double, double) { ++count; });
         offset(i + 1) = count;
       });
   int total = 0;
@@ -162,9 +161,8 @@ void CellList::buildCandidates() {
   Kokkos::parallel_for(
       "trimps::CellList::FillCandidates", RangePolicy(0, numQueries), KOKKOS_LAMBDA(const int i) {
         int next = offset(i);
-        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2, [&](int j, double, double, double) {
-          candidate(next++) = j;
-        });
+        self.forEachInBlock(i, position(i, 0), position(i, 1), cellSize2,
+                            [&](int j, double, double, double) { candidate(next++) = j; });
       });
   hasCandidates_ = true;
 }

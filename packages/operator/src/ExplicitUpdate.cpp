@@ -5,9 +5,8 @@
 
 namespace trimps {
 
-void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX,
-                                double gravityY, const IntView& kind, const VectorView& velocity,
-                                const VectorView& position) {
+void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX, double gravityY,
+                                const IntView& kind, const VectorView& velocity, const VectorView& position) {
   Kokkos::parallel_for(
       "trimps::Prediction", RangePolicy(0, kind.extent(0)), KOKKOS_LAMBDA(const int i) {
         if (!isFluid(kind(i))) return;

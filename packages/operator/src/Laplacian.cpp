@@ -12,9 +12,8 @@ void laplacianOfScalar(const CellList& neighbors, const LatticeConstants& kernel
   Kokkos::parallel_for(
       "trimps::Laplacian", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
         double sum = 0.0;
-        neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double r) {
-          sum += (field(j) - field(i)) * weight(r, radius);
-        });
+        neighbors.forEachNeighbor(
+            i, radius, [&](int j, double, double, double r) { sum += (field(j) - field(i)) * weight(r, radius); });
         laplacian(i) = coefficient * sum;
       });
 }

@@ -7,8 +7,8 @@
 
 namespace trimps {
 
-ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing, double coefficient,
-                           double limit, double dt, const IntView& kind, const IntView& freeSurface,
+ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing,
+                           double coefficient, double limit, double dt, const IntView& kind, const IntView& freeSurface,
                            const VectorView& velocity, const VectorView& position, const VectorView& shift,
                            const VectorView& velocityChange) {
   const double radius = kernel.radius;

@@ -67,7 +67,8 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
   auto globalIndexOf = [&without](long long id) {
     return static_cast<GlobalOrdinal>(id - (std::lower_bound(without.begin(), without.end(), id) - without.begin()));
   };
-  unknownOfParticle_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::unknownOfParticle"), n);
+  unknownOfParticle_ =
+      IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::unknownOfParticle"), n);
   dirichlet_ = IntView("trimps::PoissonSystem::dirichlet", n);
   Teuchos::Array<int> ghostOwners;
   std::vector<int> particleOf;
@@ -85,8 +86,8 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
     else ghostOwners.push_back(halo.ghostOwner(i - numOwned));
   }
   numColumns_ = static_cast<int>(particleOf.size());
-  particleOfUnknown_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::particleOfUnknown"),
-                               numColumns_);
+  particleOfUnknown_ =
+      IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::particleOfUnknown"), numColumns_);
   for (int u = 0; u < numColumns_; ++u) particleOfUnknown_(u) = particleOf[u];
 
   const long long numUnknowns = globalSum(*comm_, static_cast<long long>(numRows_));
@@ -100,10 +101,12 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
   const std::vector<GlobalOrdinal> rowIds(ids.begin(), ids.begin() + numRows_);
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   if (anyRank(*comm_, rowMap_.is_null() || rowIds != rowIds_)) {
-    rowMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(rowIds.data(), numRows_), 0, comm_));
+    rowMap_ =
+        Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(rowIds.data(), numRows_), 0, comm_));
     rowIds_ = rowIds;
   }
-  columnMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numColumns_), 0, comm_));
+  columnMap_ =
+      Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ids.data(), numColumns_), 0, comm_));
   importer_ = Teuchos::rcp(new Import(rowMap_, columnMap_, ghostOwners));
   numUnknowns_ = numUnknowns;
   rightHandSide_ = Teuchos::rcp(new Vector(rowMap_));
@@ -253,7 +256,8 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
       totalEntries);
 
   // Fill, then sort each row by local column index (the local-matrix constructor requires it).
-  ColumnIndices columns(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::columns"), totalEntries);
+  ColumnIndices columns(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::columns"),
+                        totalEntries);
   MatrixValues values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::values"), totalEntries);
   auto rhs = rightHandSide_->getLocalViewDevice(Tpetra::Access::OverwriteAll);
   auto coordinates = coordinates_->getLocalViewDevice(Tpetra::Access::OverwriteAll);

@@ -50,9 +50,9 @@ void numberDensityRate(const CellList& neighbors, const LatticeConstants& kernel
       });
 }
 
-void addErrorCompensation(const LatticeConstants& kernel, double density, double dt, const ScalarView& startNumberDensity,
-                          const ScalarView& startRate, const IntView& kind, const ScalarView& source,
-                          const IntView& freeSurface, bool skipWalls) {
+void addErrorCompensation(const LatticeConstants& kernel, double density, double dt,
+                          const ScalarView& startNumberDensity, const ScalarView& startRate, const IntView& kind,
+                          const ScalarView& source, const IntView& freeSurface, bool skipWalls) {
   const double n0 = kernel.numberDensity;
   const double factor = density / (n0 * dt);
   const bool skipSurface = freeSurface.extent(0) > 0;

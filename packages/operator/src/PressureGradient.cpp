@@ -62,31 +62,33 @@ void sumPairTerms(const char* label, const CellList& neighbors, const LatticeCon
 
 void pressureGradientMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
                          const ScalarView& minimum, const IntView& kind, const VectorView& gradient) {
-  sumPairTerms("trimps::PressureGradientMPS", neighbors, kernel, kind, gradient,
-               KOKKOS_LAMBDA(int i, int j) { return pressure(j) - minimum(i); });  // eq. (2)
+  sumPairTerms(
+      "trimps::PressureGradientMPS", neighbors, kernel, kind, gradient,
+      KOKKOS_LAMBDA(int i, int j) { return pressure(j) - minimum(i); });  // eq. (2)
 }
 
 void pressureGradientCMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
                           const ScalarView& minimum, const IntView& kind, const VectorView& gradient) {
-  sumPairTerms("trimps::PressureGradientCMPS", neighbors, kernel, kind, gradient, KOKKOS_LAMBDA(int i, int j) {
-    return (pressure(i) + pressure(j)) - (minimum(i) + minimum(j));  // eq. (9)
-  });
+  sumPairTerms(
+      "trimps::PressureGradientCMPS", neighbors, kernel, kind, gradient, KOKKOS_LAMBDA(int i, int j) {
+        return (pressure(i) + pressure(j)) - (minimum(i) + minimum(j));  // eq. (9)
+      });
 }
 
 void pressureGradientDifference(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
                                 const IntView& kind, const VectorView& gradient) {
-  sumPairTerms("trimps::PressureGradientDifference", neighbors, kernel, kind, gradient,
-               KOKKOS_LAMBDA(int i, int j) { return pressure(j) - pressure(i); });
+  sumPairTerms(
+      "trimps::PressureGradientDifference", neighbors, kernel, kind, gradient,
+      KOKKOS_LAMBDA(int i, int j) { return pressure(j) - pressure(i); });
 }
 
 void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
-                      const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure, const IntView& kind, const ScalarView& work,
-                      const ScalarView& minimum, const VectorView& gradient, const Halo* halo,
-                      const SymmetricTensorView& correction) {
+                      const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
+                      const IntView& kind, const ScalarView& work, const ScalarView& minimum,
+                      const VectorView& gradient, const Halo* halo, const SymmetricTensorView& correction) {
   Kokkos::parallel_for(
-      "trimps::PressureForGradient", RangePolicy(0, pressure.extent(0)), KOKKOS_LAMBDA(const int i) {
-        work(i) = (clampNegative && pressure(i) < 0.0) ? 0.0 : pressure(i);
-      });
+      "trimps::PressureForGradient", RangePolicy(0, pressure.extent(0)),
+      KOKKOS_LAMBDA(const int i) { work(i) = (clampNegative && pressure(i) < 0.0) ? 0.0 : pressure(i); });
   if (model == GradientModel::Difference) {
     pressureGradientDifference(neighbors, kernel, work, kind, gradient);
   } else if (model == GradientModel::CMPS && cmpsMinimum == CmpsMinimum::Global) {

@@ -13,8 +13,8 @@ namespace trimps {
 LatticeConstants computeLatticeConstants(double spacing, double radius) {
   if (!(spacing > 0.0) || !(radius > spacing)) {
     std::ostringstream msg;
-    msg << "computeLatticeConstants: need spacing > 0 and radius > spacing (got spacing " << spacing
-        << ", radius " << radius << ")";
+    msg << "computeLatticeConstants: need spacing > 0 and radius > spacing (got spacing " << spacing << ", radius "
+        << radius << ")";
     throw std::invalid_argument(msg.str());
   }
   // Lattice offsets (a, b) with |a|, |b| <= reach cover every neighbour inside the radius.

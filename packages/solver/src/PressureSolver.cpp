@@ -32,8 +32,8 @@ std::string namesOf(const Teuchos::ParameterList& list) {
 // MueLu accepts sublists such as "smoother: params", "level 1" or "repartition: params".
 bool isMueLuSublistName(const std::string& name) {
   const std::string suffix = "params";
-  const bool endsWithParams = name.size() >= suffix.size() &&
-                              name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool endsWithParams =
+      name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   return endsWithParams || name.rfind("level ", 0) == 0 || name == "user data";
 }
 
@@ -92,9 +92,10 @@ void checkList(const Teuchos::ParameterList& given, const Teuchos::ParameterList
     const std::string& key = given.name(it);
     if (given.isSublist(key) && isAllowedSublist(key)) continue;
     if (!valid.isParameter(key)) {
-      const std::string hint = listName == "Belos" ? "valid: " + namesOf(valid)
-                                                   : "see MueLu's user guide for the valid names, e.g. 'smoother: type', "
-                                                     "'coarse: type', 'aggregation: drop tol', 'repartition: enable'";
+      const std::string hint = listName == "Belos"
+                                   ? "valid: " + namesOf(valid)
+                                   : "see MueLu's user guide for the valid names, e.g. 'smoother: type', "
+                                     "'coarse: type', 'aggregation: drop tol', 'repartition: enable'";
       throw SolverParameterError(listName, key, "unknown " + listName + " parameter (" + hint + ")");
     }
     const std::string problem = typeProblem(given.getEntry(key), valid.getEntry(key));
@@ -108,7 +109,8 @@ void convertIntegersToReals(Teuchos::ParameterList& given, const Teuchos::Parame
   for (auto it = given.begin(); it != given.end(); ++it) {
     const std::string& key = given.name(it);
     if (given.isSublist(key) || !valid.isParameter(key)) continue;
-    if (valid.getEntry(key).getAny(false).type() == typeid(double) && given.getEntry(key).getAny(false).type() == typeid(int)) {
+    if (valid.getEntry(key).getAny(false).type() == typeid(double) &&
+        given.getEntry(key).getAny(false).type() == typeid(int)) {
       given.set(key, static_cast<double>(given.get<int>(key)));
     }
   }
@@ -137,7 +139,9 @@ using Preconditioner = MueLu::TpetraOperator<Scalar, LocalOrdinal, GlobalOrdinal
 class RedistributedOperator : public Operator {
  public:
   RedistributedOperator(Teuchos::RCP<const Operator> inner, Teuchos::RCP<const Map> rows)
-      : inner_(std::move(inner)), rows_(std::move(rows)), toInner_(Teuchos::rcp(new Import(rows_, inner_->getDomainMap()))) {}
+      : inner_(std::move(inner)),
+        rows_(std::move(rows)),
+        toInner_(Teuchos::rcp(new Import(rows_, inner_->getDomainMap()))) {}
 
   Teuchos::RCP<const Map> getDomainMap() const override { return rows_; }
   Teuchos::RCP<const Map> getRangeMap() const override { return rows_; }
@@ -179,10 +183,10 @@ bool sameRows(const Teuchos::RCP<const Map>& a, const Teuchos::RCP<const Map>& b
 
 struct PressureSolver::Persistent {
   Teuchos::RCP<LinearProblem> problem;  // holds no matrix or vector between solves
-  Teuchos::RCP<const Map> problemRows;   // of the vectors its residuals were made for
+  Teuchos::RCP<const Map> problemRows;  // of the vectors its residuals were made for
   Teuchos::RCP<ConjugateGradient> conjugateGradient;
   Teuchos::RCP<Preconditioner> preconditioner;
-  Teuchos::RCP<const Map> preconditionerRows;  // of the matrix the hierarchy was built for
+  Teuchos::RCP<const Map> preconditionerRows;         // of the matrix the hierarchy was built for
   Teuchos::RCP<RedistributedOperator> redistributed;  // the hierarchy on the last other rows, if any
   int solvesSinceSetup = 0;
   int iterationsAfterSetup = 0;
@@ -193,7 +197,8 @@ PressureSolver::PressureSolver(const Teuchos::ParameterList& belos, const Teucho
                                const PreconditionerReuse& reuse)
     : belos_(belos), muelu_(muelu), reuse_(reuse), persistent_(std::make_unique<Persistent>()) {
   normalizeSolverParameters(belos_, muelu_);
-  if (reuse_.rebuildInterval < 1) throw std::invalid_argument("PressureSolver: the rebuild interval must be at least 1");
+  if (reuse_.rebuildInterval < 1)
+    throw std::invalid_argument("PressureSolver: the rebuild interval must be at least 1");
   if (!(reuse_.iterationGrowth >= 1.0))
     throw std::invalid_argument("PressureSolver: the iteration growth that triggers a rebuild must be at least 1");
 }

@@ -19,17 +19,17 @@
 namespace trimps {
 
 struct DistributionOptions {
-  double haloWidth = 0.0;            //!< [m]: the largest radius of influence plus the skin
-  double imbalanceThreshold = 1.1;   //!< repartition when loadImbalance exceeds this
+  double haloWidth = 0.0;           //!< [m]: the largest radius of influence plus the skin
+  double imbalanceThreshold = 1.1;  //!< repartition when loadImbalance exceeds this
   ParticleWeights weights;
 };
 
 //! What one redistribution did (global counts).
 struct RedistributionReport {
   bool rebalanced = false;
-  long long migrated = 0;   //!< particles that changed owner
-  long long ghosts = 0;     //!< ghost copies over all ranks
-  double imbalance = 1.0;   //!< after the redistribution
+  long long migrated = 0;  //!< particles that changed owner
+  long long ghosts = 0;    //!< ghost copies over all ranks
+  double imbalance = 1.0;  //!< after the redistribution
 };
 
 //! Bytes this rank has sent, by purpose.

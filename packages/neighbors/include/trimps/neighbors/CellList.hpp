@@ -106,8 +106,8 @@ class CellList {
   }
 
   VectorView position_;
-  IntView cellOffset_;      // size numCells + 1: start of each cell's particles in particleInCell_
-  IntView particleInCell_;  // particle indices grouped by cell, by ascending sort key within a cell
+  IntView cellOffset_;       // size numCells + 1: start of each cell's particles in particleInCell_
+  IntView particleInCell_;   // particle indices grouped by cell, by ascending sort key within a cell
   IntView candidateOffset_;  // size numQueries + 1: start of each query particle's candidates
   IntView candidate_;        // per query particle, the particles within cellSize at the build, in block order
   long long originCellX_ = 0, originCellY_ = 0;

@@ -8,9 +8,8 @@
 namespace trimps {
 
 //! u* = u + dt (a_visc + g), r* = r + dt u* for fluid particles (step 1).
-void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX,
-                                double gravityY, const IntView& kind, const VectorView& velocity,
-                                const VectorView& position);
+void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX, double gravityY,
+                                const IntView& kind, const VectorView& velocity, const VectorView& position);
 
 //! u' = -(dt/rho) <grad p>; u = u* + u'; r = r* + dt u' for fluid particles (step 6).
 void correctVelocityAndPosition(double dt, double density, const VectorView& pressureGradient, const IntView& kind,

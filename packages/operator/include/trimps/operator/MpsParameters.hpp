@@ -59,7 +59,7 @@ struct Method {
   ParticleStabilizer stabilizer = ParticleStabilizer::Collision;
   SurfaceDetection surfaceDetection = SurfaceDetection::NumberDensity;
   bool spacePotential = false;  //!< SPP: surface particles keep their unknown, p = 0 half a spacing out
-  bool shifting = false;  //!< particle shifting, tangential at the free surface (Khayyer et al. 2017)
+  bool shifting = false;        //!< particle shifting, tangential at the free surface (Khayyer et al. 2017)
   //! Wall particles get the divergence (HS) source only: no MPS, mixed or ECS term. Those read the
   //! number density as compression, but a wall particle's number density measures how much of its
   //! neighbourhood is wall or dry: a dry wall's second layer, short of the fluid rows, read as
@@ -72,25 +72,25 @@ Method methodFromName(const std::string& name);
 
 //! Everything the operator kernels need besides the particles.
 struct MpsParameters {
-  double spacing = 0.0;                 //!< l0 [m]
-  double density = 1000.0;              //!< rho [kg/m^3]
-  LatticeConstants numberDensityKernel; //!< r_e, n0, lambda for number density, free surface, HS source
-  LatticeConstants gradientKernel;      //!< r_e, n0 for the pressure gradient
-  LatticeConstants laplacianKernel;     //!< r_e, n0, lambda for the PPE Laplacian and viscosity
-  double freeSurfaceThreshold = 0.97;   //!< beta: n* < beta n0 marks a free-surface particle
-  double surfaceAsymmetryThreshold = 0.5;  //!< Asymmetry detection: |F| / F_flat at or above this
-  double thinFilmThreshold = 0.85;      //!< Asymmetry detection: n* < this n0 is surface whatever |F|
-  double mixedSourceCoefficient = 0.0;  //!< gamma: HS source + gamma * MPS source (0 = pure)
-  double artificialCompressibility = 0.0;  //!< alpha [1/Pa]: PPE gets -(rho/dt^2) alpha p_i
-  double higherOrderLaplacianCoefficient = 2.0;  //!< c of HL (the paper prints 3 in 2D, see docs)
-  bool clampNegativePressure = true;    //!< clamp p < 0 to 0 before the gradient
+  double spacing = 0.0;                           //!< l0 [m]
+  double density = 1000.0;                        //!< rho [kg/m^3]
+  LatticeConstants numberDensityKernel;           //!< r_e, n0, lambda for number density, free surface, HS source
+  LatticeConstants gradientKernel;                //!< r_e, n0 for the pressure gradient
+  LatticeConstants laplacianKernel;               //!< r_e, n0, lambda for the PPE Laplacian and viscosity
+  double freeSurfaceThreshold = 0.97;             //!< beta: n* < beta n0 marks a free-surface particle
+  double surfaceAsymmetryThreshold = 0.5;         //!< Asymmetry detection: |F| / F_flat at or above this
+  double thinFilmThreshold = 0.85;                //!< Asymmetry detection: n* < this n0 is surface whatever |F|
+  double mixedSourceCoefficient = 0.0;            //!< gamma: HS source + gamma * MPS source (0 = pure)
+  double artificialCompressibility = 0.0;         //!< alpha [1/Pa]: PPE gets -(rho/dt^2) alpha p_i
+  double higherOrderLaplacianCoefficient = 2.0;   //!< c of HL (the paper prints 3 in 2D, see docs)
+  bool clampNegativePressure = true;              //!< clamp p < 0 to 0 before the gradient
   CmpsMinimum cmpsMinimum = CmpsMinimum::Global;  //!< p_hat of the CMPS gradient
-  double correctionDeterminantFloor = 0.1;  //!< GC: det M_i below this x det M_lattice falls back to M_lattice
-  double collisionDistance = 0.5;       //!< alpha_c: collisions act closer than alpha_c l0
-  double restitution = 0.2;             //!< e: coefficient of restitution of the collision model
-  double stabilizationDistance = 0.8;   //!< DS: pairs closer than this x l0 are pushed apart to it
-  double shiftingCoefficient = 2.0;     //!< A of the shifting diffusion D = A l0 |u| dt
-  double shiftingLimit = 0.1;           //!< largest shift in one step, x l0
+  double correctionDeterminantFloor = 0.1;        //!< GC: det M_i below this x det M_lattice falls back to M_lattice
+  double collisionDistance = 0.5;                 //!< alpha_c: collisions act closer than alpha_c l0
+  double restitution = 0.2;                       //!< e: coefficient of restitution of the collision model
+  double stabilizationDistance = 0.8;             //!< DS: pairs closer than this x l0 are pushed apart to it
+  double shiftingCoefficient = 2.0;               //!< A of the shifting diffusion D = A l0 |u| dt
+  double shiftingLimit = 0.1;                     //!< largest shift in one step, x l0
 
   //! The largest radius any operator queries: the cell size of the neighbour list.
   double largestRadius() const;

@@ -14,8 +14,8 @@ namespace trimps {
 
 //! What the shift of one step did (over this rank's query particles).
 struct ShiftReport {
-  int shifted = 0;               //!< fluid particles moved
-  double largestShift = 0.0;     //!< [m]
+  int shifted = 0;            //!< fluid particles moved
+  double largestShift = 0.0;  //!< [m]
 };
 
 //! Shifts the fluid particles among the query particles of `neighbors`, reading the current
@@ -34,8 +34,8 @@ struct ShiftReport {
 //! along one line). Positions and velocities of the owned fluid particles are updated; shift
 //! receives the moves.
 //! The velocity update does not conserve momentum exactly: its error is second order in the shift.
-ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing, double coefficient,
-                           double limit, double dt, const IntView& kind, const IntView& freeSurface,
+ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing,
+                           double coefficient, double limit, double dt, const IntView& kind, const IntView& freeSurface,
                            const VectorView& velocity, const VectorView& position, const VectorView& shift,
                            const VectorView& velocityChange);
 

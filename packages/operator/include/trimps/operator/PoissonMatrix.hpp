@@ -29,11 +29,11 @@ namespace trimps {
 
 //! What one assembly found (global counts).
 struct AssemblyReport {
-  long long dirichletUnknowns = 0;   //!< free-surface and isolated particles with p = 0
-  long long isolatedParticles = 0;   //!< unknowns in clusters with no Dirichlet particle
-  long long isolatedClusters = 0;    //!< number of such clusters
+  long long dirichletUnknowns = 0;  //!< free-surface and isolated particles with p = 0
+  long long isolatedParticles = 0;  //!< unknowns in clusters with no Dirichlet particle
+  long long isolatedClusters = 0;   //!< number of such clusters
   long long globalNonzeros = 0;
-  int clusterRounds = 0;             //!< label exchanges the isolated-cluster search needed
+  int clusterRounds = 0;  //!< label exchanges the isolated-cluster search needed
 };
 
 //! The choices of the PPE's left-hand side.
@@ -48,7 +48,8 @@ class PoissonSystem {
 
   //! Collective. Builds maps, A, b and the MueLu coordinates for the current particles: owned
   //! particles first, then ghosts whose kind and free-surface flag are current; halo gives the
-  //! ghosts' owners and brings their row numbers. neighbors: built on particles.position with the owned particles as queries.
+  //! ghosts' owners and brings their row numbers. neighbors: built on particles.position with the
+  //! owned particles as queries.
   //!
   //! Dirichlet unknowns are the free-surface particles plus, unless artificial compressibility
   //! grounds every row, every particle of a cluster that has no Dirichlet particle within the
@@ -100,7 +101,7 @@ class PoissonSystem {
   IntView particleOfUnknown_;  // per local row or column
   IntView dirichlet_;
   std::vector<long long> withoutUnknown_;  // sorted global ids of the dummies, on every rank
-  std::vector<GlobalOrdinal> rowIds_;       // of rowMap_
+  std::vector<GlobalOrdinal> rowIds_;      // of rowMap_
   Teuchos::RCP<const Map> rowMap_, columnMap_;
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<CrsMatrix> matrix_;

@@ -36,9 +36,9 @@ void numberDensityRate(const CellList& neighbors, const LatticeConstants& kernel
 //! itself where it is changing: both grow with the error they correct and vanish for an exact
 //! incompressible state, so ECS cannot introduce a bias of its own.
 //! With freeSurface given, surface particles get no ECS (poissonSource says why).
-void addErrorCompensation(const LatticeConstants& kernel, double density, double dt, const ScalarView& startNumberDensity,
-                          const ScalarView& startRate, const IntView& kind, const ScalarView& source,
-                          const IntView& freeSurface = IntView(), bool skipWalls = false);
+void addErrorCompensation(const LatticeConstants& kernel, double density, double dt,
+                          const ScalarView& startNumberDensity, const ScalarView& startRate, const IntView& kind,
+                          const ScalarView& source, const IntView& freeSurface = IntView(), bool skipWalls = false);
 
 //! The source of the chosen model, with the optional mixed term: HS + gamma * MPS. With freeSurface
 //! given, surface particles (freeSurface != 0) get no source: with the space potential they keep

@@ -42,8 +42,9 @@ void pressureGradientDifference(const CellList& neighbors, const LatticeConstant
 //! With a non-empty correction (correctiveMatrix of the same neighbours), the gradient of the
 //! first correction.extent(0) particles is corrected (GC); the Difference form needs no p_hat.
 void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
-                      const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure, const IntView& kind, const ScalarView& work,
-                      const ScalarView& minimum, const VectorView& gradient, const Halo* halo = nullptr,
+                      const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
+                      const IntView& kind, const ScalarView& work, const ScalarView& minimum,
+                      const VectorView& gradient, const Halo* halo = nullptr,
                       const SymmetricTensorView& correction = SymmetricTensorView());
 
 }  // namespace trimps

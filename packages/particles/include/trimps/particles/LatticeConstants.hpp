@@ -8,9 +8,9 @@ namespace trimps {
 //! n0 = sum_j w(r_ij) and lambda = sum_j r_ij^2 w(r_ij) / sum_j w(r_ij) over a full neighbourhood,
 //! and the two sums the enhanced schemes normalise by.
 struct LatticeConstants {
-  double radius = 0.0;         //!< radius of influence r_e [m]
-  double numberDensity = 0.0;  //!< n0 (dimensionless)
-  double lambda = 0.0;         //!< lambda [m^2]
+  double radius = 0.0;          //!< radius of influence r_e [m]
+  double numberDensity = 0.0;   //!< n0 (dimensionless)
+  double lambda = 0.0;          //!< lambda [m^2]
   double higherOrderSum = 0.0;  //!< sum_j r_e / r_ij^3 [1/m^2], the weight sum of the HL Laplacian
   //! |sum_j w(r_ij) e_ij| / n0 for a particle of the top row of a flat lattice (the neighbours with
   //! y_j <= y_i): the auxiliary vector's size on a flat free surface.

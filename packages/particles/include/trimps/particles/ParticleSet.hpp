@@ -13,14 +13,14 @@ namespace trimps {
 //! fields are refreshed by the distribution layer's halo exchange. On one rank, or before the
 //! particles are distributed, every particle is owned.
 struct ParticleSet {
-  VectorView position;    //!< r [m]
-  VectorView velocity;    //!< u [m/s]
-  ScalarView pressure;    //!< p [Pa]
+  VectorView position;       //!< r [m]
+  VectorView velocity;       //!< u [m/s]
+  ScalarView pressure;       //!< p [Pa]
   ScalarView numberDensity;  //!< n (number density radius), dimensionless
-  IntView kind;           //!< ParticleKind code
-  IntView freeSurface;    //!< 0 interior; 1 on the free surface with p = 0; 2 on it with the space potential
-  GlobalIdView globalId;  //!< unique, stable id (the order of the case's particle generation)
-  int numOwned = 0;       //!< owned particles come first; the rest are ghosts
+  IntView kind;              //!< ParticleKind code
+  IntView freeSurface;       //!< 0 interior; 1 on the free surface with p = 0; 2 on it with the space potential
+  GlobalIdView globalId;     //!< unique, stable id (the order of the case's particle generation)
+  int numOwned = 0;          //!< owned particles come first; the rest are ghosts
 
   ParticleSet() = default;
   //! Allocates every field for n particles, zero-initialised, all owned.

@@ -17,12 +17,12 @@ namespace trimps {
 struct SolveReport {
   bool converged = false;
   int iterations = 0;
-  double relativeResidual = 0.0;  //!< ||b - A x|| / ||b||, recomputed after the solve (0 when b = 0)
-  double setupSeconds = 0.0;      //!< MueLu hierarchy construction (0 when the hierarchy was reused)
+  double relativeResidual = 0.0;     //!< ||b - A x|| / ||b||, recomputed after the solve (0 when b = 0)
+  double setupSeconds = 0.0;         //!< MueLu hierarchy construction (0 when the hierarchy was reused)
   bool preconditionerBuilt = false;  //!< the hierarchy was set up for this matrix (else an earlier one was reused)
-  int setups = 0;                 //!< hierarchies built in this call: 2 when a reused one failed and the solve was redone
-  double solveSeconds = 0.0;      //!< Belos iterations
-  std::string breakdown;          //!< Belos's message when CG broke down (then converged is false)
+  int setups = 0;             //!< hierarchies built in this call: 2 when a reused one failed and the solve was redone
+  double solveSeconds = 0.0;  //!< Belos iterations
+  std::string breakdown;      //!< Belos's message when CG broke down (then converged is false)
 };
 
 //! The defaults for the "Belos" sublist: CG to a relative residual of 1e-8, scaled by ||b|| so
@@ -40,7 +40,9 @@ class SolverParameterError : public std::invalid_argument {
   //! what() names the list and the key: "Belos parameter 'key': problem".
   SolverParameterError(std::string list, std::string key, std::string problem)
       : std::invalid_argument(list + " parameter '" + key + "': " + problem),
-        list_(std::move(list)), key_(std::move(key)), problem_(std::move(problem)) {}
+        list_(std::move(list)),
+        key_(std::move(key)),
+        problem_(std::move(problem)) {}
   const std::string& list() const { return list_; }  //!< "Belos" or "MueLu"
   const std::string& key() const { return key_; }
   const std::string& problem() const { return problem_; }  //!< what is wrong, without list and key
