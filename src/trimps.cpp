@@ -109,8 +109,8 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
   const trimps::RunStatus status = simulation->run();
   if (root) {
     const auto& s = simulation->statistics();
-    std::cout << "trimps: " << (status == trimps::RunStatus::Completed ? "completed" : "FAILED") << " after "
-              << s.steps << " steps, t = " << s.simulatedTime << " s, " << s.wallSeconds << " s wall, PPE "
+    std::cout << "trimps: " << (status == trimps::RunStatus::Completed ? "completed" : "FAILED") << " after " << s.steps
+              << " steps, t = " << s.simulatedTime << " s, " << s.wallSeconds << " s wall, PPE "
               << (s.steps ? static_cast<double>(s.ppeIterationsTotal) / s.steps : 0.0) << " it/step (max "
               << s.ppeIterationsMax << ", failures " << s.ppeFailures << ")" << std::endl;
   }

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "trimps/case/CaseDescription.hpp"
 #include "trimps/case/CaseError.hpp"
 #include "trimps/case/CaseSchema.hpp"
-#include "trimps/case/CaseDescription.hpp"
-#include "trimps/measurement/Sensors.hpp"
 #include "trimps/driver/Simulation.hpp"
+#include "trimps/measurement/Sensors.hpp"
 
 namespace {
 

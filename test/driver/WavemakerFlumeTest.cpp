@@ -14,8 +14,8 @@
 #include <numeric>
 #include <vector>
 
-#include "trimps/driver/Simulation.hpp"
 #include "trimps/case/Wavemaker.hpp"
+#include "trimps/driver/Simulation.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "trimps/case/CaseDescription.hpp"
 #include "trimps/case/CaseError.hpp"
 #include "trimps/case/CaseSchema.hpp"
-#include "trimps/case/CaseDescription.hpp"
 #include "trimps/geometry/Geometry.hpp"
 #include "trimps/measurement/Sensors.hpp"
 #include "trimps/particles/LatticeConstants.hpp"

@@ -82,3 +82,18 @@ target_compile_options(trimps_header_check PRIVATE -Wall -Wextra)
 add_test(NAME headers_self_contained
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target trimps_header_check)
 set_tests_properties(headers_self_contained PROPERTIES LABELS build TIMEOUT 1800)
+
+# The build-time layer include check (cmake/CheckLayerIncludes.cmake) must reject a Belos include
+# in a layer that does not link the solver group, naming the file and the header...
+add_test(NAME layer_include_check_rejects_foreign_header
+  COMMAND ${CMAKE_COMMAND} -DLAYER=geometry -DFORBIDDEN=Belos
+          -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/forbidden_include.cpp
+          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/forbidden_include.stamp -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
+set_tests_properties(layer_include_check_rejects_foreign_header PROPERTIES LABELS "build"
+  PASS_REGULAR_EXPRESSION "layer 'geometry' includes headers of a library it does not link:.*forbidden_include.cpp: #include <BelosTypes.hpp>")
+# ... and accept it where the group is linked.
+add_test(NAME layer_include_check_accepts_linked_header
+  COMMAND ${CMAKE_COMMAND} -DLAYER=solver -DFORBIDDEN=hdf5
+          -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/forbidden_include.cpp
+          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/accepted_include.stamp -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
+set_tests_properties(layer_include_check_accepts_linked_header PROPERTIES LABELS "build")

@@ -13,7 +13,7 @@ namespace trimps_test {
 
 struct PngFile {
   int width = 0, height = 0;
-  bool rgb8 = false;             //!< stored as 8-bit RGB without alpha or palette
+  bool rgb8 = false;              //!< stored as 8-bit RGB without alpha or palette
   std::vector<std::uint8_t> rgb;  //!< 3 bytes per pixel, row by row from the top
 
   //! The colour of pixel (x, y) as 0xRRGGBB.

@@ -43,16 +43,16 @@ struct Point {
 // ((x + 0.125) * 800, (1.125 - y) * 800), and the dots' radius is 0.45 * 0.125 * 800 = 45 pixels.
 constexpr double spacing = 0.125;
 const std::vector<Point> points = {
-    {0.25, 0.25, ParticleKind::Fluid},     // pixel (300, 700)
-    {0.875, 0.25, ParticleKind::Dummy},    // (800, 700)
-    {1.5, 0.25, ParticleKind::Wall},       // (1300, 700)
-    {0.25, 0.75, ParticleKind::Fluid},     // (300, 300), under
-    {0.3125, 0.75, ParticleKind::Wall},    // (350, 300): the wall shows where they overlap
-    {0.875, 0.75, ParticleKind::Fluid},    // (800, 300), under
-    {0.9375, 0.75, ParticleKind::Dummy},   // (850, 300): the dummy shows
-    {1.5, 0.75, ParticleKind::Wall},       // (1300, 300), under the marker's cross
-    {0.0, 0.0, ParticleKind::Fluid},       // (100, 900): the lower left corner of the extent
-    {1.75, 1.0, ParticleKind::Fluid},      // (1500, 100): the upper right corner
+    {0.25, 0.25, ParticleKind::Fluid},    // pixel (300, 700)
+    {0.875, 0.25, ParticleKind::Dummy},   // (800, 700)
+    {1.5, 0.25, ParticleKind::Wall},      // (1300, 700)
+    {0.25, 0.75, ParticleKind::Fluid},    // (300, 300), under
+    {0.3125, 0.75, ParticleKind::Wall},   // (350, 300): the wall shows where they overlap
+    {0.875, 0.75, ParticleKind::Fluid},   // (800, 300), under
+    {0.9375, 0.75, ParticleKind::Dummy},  // (850, 300): the dummy shows
+    {1.5, 0.75, ParticleKind::Wall},      // (1300, 300), under the marker's cross
+    {0.0, 0.0, ParticleKind::Fluid},      // (100, 900): the lower left corner of the extent
+    {1.75, 1.0, ParticleKind::Fluid},     // (1500, 100): the upper right corner
 };
 const PreviewMarker marker{1.5, 0.75};
 
@@ -134,7 +134,7 @@ TEST_F(PreviewImageTest, DrawsEachKindTheMarkerAndTheBackgroundWhereExpected) {
     EXPECT_EQ(png.at(1300 + k, 300 - k), black) << "k " << k;
     EXPECT_EQ(png.at(1300 + k, 300 + k), black) << "k " << k;
   }
-  EXPECT_EQ(png.at(1300, 330), red);  // between the arms
+  EXPECT_EQ(png.at(1300, 330), red);    // between the arms
   EXPECT_EQ(png.at(1380, 220), white);  // beyond the arm's end
   // Background, the ghosts' places and the other ranks' marker.
   EXPECT_EQ(png.at(0, 0), white);

@@ -120,8 +120,17 @@ TEST_F(WriteJsonFileTest, WritesIntegersExactly) {
 }
 
 TEST_F(WriteJsonFileTest, WritesDoublesThatReadBackExactlyAsFloatingPoint) {
-  const std::vector<double> values = {0.1, 0.5, 2.0, -0.0, 1e20, 1e300, 1.0 / 3.0, 101325.0 / 7.0, 1e-310,
-                                      std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+  const std::vector<double> values = {0.1,
+                                      0.5,
+                                      2.0,
+                                      -0.0,
+                                      1e20,
+                                      1e300,
+                                      1.0 / 3.0,
+                                      101325.0 / 7.0,
+                                      1e-310,
+                                      std::numeric_limits<double>::max(),
+                                      std::numeric_limits<double>::min(),
                                       -std::nextafter(1.0, 0.0)};
   Json value = Json::array();
   for (const double x : values) value.push_back(x);
@@ -143,12 +152,13 @@ TEST_F(WriteJsonFileTest, EscapesStringsAndReplacesInvalidUtf8) {
   value["controls"] = std::string("nul\0unit\x1f", 9);
   value["utf8"] = "caf\xc3\xa9";
   value["invalid"] = "bad \xff byte";  // a summary is still written: U+FFFD in place of the byte
-  EXPECT_EQ(written(value), "{\n"
-                            "  \"a\\\"b\": \"quote \\\" backslash \\\\ slash / \\b\\f\\n\\r\\t\",\n"
-                            "  \"controls\": \"nul\\u0000unit\\u001f\",\n"
-                            "  \"utf8\": \"caf\xc3\xa9\",\n"
-                            "  \"invalid\": \"bad \xef\xbf\xbd byte\"\n"
-                            "}\n");
+  EXPECT_EQ(written(value),
+            "{\n"
+            "  \"a\\\"b\": \"quote \\\" backslash \\\\ slash / \\b\\f\\n\\r\\t\",\n"
+            "  \"controls\": \"nul\\u0000unit\\u001f\",\n"
+            "  \"utf8\": \"caf\xc3\xa9\",\n"
+            "  \"invalid\": \"bad \xef\xbf\xbd byte\"\n"
+            "}\n");
 }
 
 TEST_F(WriteJsonFileTest, ReportsAnUnwritablePath) {

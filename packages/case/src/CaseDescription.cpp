@@ -36,7 +36,6 @@ const Teuchos::ParameterList& sublistOrEmpty(const Teuchos::ParameterList& list,
   return list.isSublist(name) ? list.sublist(name) : empty;
 }
 
-
 void checkPointList(const Teuchos::ParameterList& item, const std::string& path, size_t minimum,
                     const std::string& source) {
   const auto& raw = item.get<Teuchos::Array<double>>("points");
@@ -53,12 +52,12 @@ void checkPointList(const Teuchos::ParameterList& item, const std::string& path,
     if (!std::isfinite(v)) fail(source, path + "/points", "coordinates must be finite");
 }
 
-
 //! The raw point lists of walls, obstacles and fluid polygons: even, long enough, finite.
 void checkPointLists(const Teuchos::ParameterList& c, const std::string& source) {
   const auto& geometry = c.sublist("geometry");
   const std::string root = std::string(caseRootName) + "/geometry/";
-  for (const auto& [section, minimum] : {std::pair<const char*, size_t>{"walls", 2}, {"obstacles", 3}, {"fluid polygons", 3}}) {
+  for (const auto& [section, minimum] :
+       {std::pair<const char*, size_t>{"walls", 2}, {"obstacles", 3}, {"fluid polygons", 3}}) {
     const auto& items = sublistOrEmpty(geometry, section);
     for (auto it = items.begin(); it != items.end(); ++it) {
       const auto& item = items.sublist(items.name(it));
@@ -154,7 +153,8 @@ MpsParameters operatorParameters(const Teuchos::ParameterList& c) {
   p.freeSurfaceThreshold = c.sublist("free surface").get<double>("threshold");
   const auto& pressure = c.sublist("pressure");
   p.clampNegativePressure = pressure.get<bool>("clamp negative");
-  p.cmpsMinimum = pressure.get<std::string>("cmps minimum") == "global" ? CmpsMinimum::Global : CmpsMinimum::Neighbourhood;
+  p.cmpsMinimum =
+      pressure.get<std::string>("cmps minimum") == "global" ? CmpsMinimum::Global : CmpsMinimum::Neighbourhood;
   p.mixedSourceCoefficient = pressure.get<double>("mixed source coefficient");
   p.artificialCompressibility = pressure.get<double>("artificial compressibility");
   p.higherOrderLaplacianCoefficient = pressure.get<double>("higher-order laplacian coefficient");

@@ -3,9 +3,9 @@
 //! buildSchema(); validation, defaults, --set and docs/case-reference.md follow from it.
 #include "trimps/case/CaseSchema.hpp"
 
+#include <Teuchos_Array.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Teuchos_YamlParameterListHelpers.hpp>
-#include <Teuchos_Array.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -64,8 +64,7 @@ KeySpec makeKey(std::string name, ValueType type, std::string def, std::string d
   return k;
 }
 
-SectionSpec section(std::string name, std::string doc, bool required = false,
-                    SectionKind kind = SectionKind::Fixed) {
+SectionSpec section(std::string name, std::string doc, bool required = false, SectionKind kind = SectionKind::Fixed) {
   SectionSpec s;
   s.name = std::move(name);
   s.doc = std::move(doc);
@@ -110,15 +109,16 @@ KeySpec realList(std::string name, std::string def, std::string doc) {
 
 //! scheme: the method's components.
 SectionSpec schemeSection() {
-  SectionSpec scheme = section(
-      "scheme",
-      "The components of the method. Each key's default, method, takes what the method sets; any other value "
-      "switches that component of any method (docs/methods.md has the equations).");
+  SectionSpec scheme =
+      section("scheme",
+              "The components of the method. Each key's default, method, takes what the method sets; any other value "
+              "switches that component of any method (docs/methods.md has the equations).");
   scheme.keys = {
       choice("source", "method", "PPE source: MPS (eq. 4) or HS (the higher-order source, eq. 17)",
              {"method", "MPS", "HS"}),
       choice("error compensation", "method",
-             "ECS: adds the error-compensating source of Khayyer & Gotoh (2011) to the source", {"method", "none", "ECS"}),
+             "ECS: adds the error-compensating source of Khayyer & Gotoh (2011) to the source",
+             {"method", "none", "ECS"}),
       choice("laplacian", "method",
              "PPE Laplacian: standard (2d/(lambda n0)) w, or HL, the higher-order Laplacian of Khayyer & Gotoh "
              "(2010) with the kernel r_e / r^3 (coefficient: pressure/higher-order laplacian coefficient)",
@@ -171,22 +171,22 @@ std::vector<SectionSpec> operatorSections() {
   // 3.1 l0 for every operator: with 2.1 l0 the number density of the square lattice responds 1.42
   // times faster to a uniform compression than the MPS source assumes (n0 d), above the 4/3 at
   // which the MPS source's step-to-step correction oscillates and grows (docs/methods.md).
-  kernel.keys = {real("number density radius", "3.1",
-                      "r_e of the number density, free-surface test and HS source", 1.0, true, 5.0),
+  kernel.keys = {real("number density radius", "3.1", "r_e of the number density, free-surface test and HS source", 1.0,
+                      true, 5.0),
                  real("gradient radius", "3.1", "r_e of the pressure gradient", 1.0, true, 5.0),
                  real("laplacian radius", "3.1", "r_e of the PPE Laplacian and the viscous term", 1.0, true, 5.0)};
 
   SectionSpec surface = section("free surface", "Free-surface detection.");
-  surface.keys = {real("threshold", "0.97", "beta: a particle with n* < beta n0 is on the surface (p = 0)", 0.0,
-                       true, 1.0),
-                  real("asymmetry threshold", "0.5",
-                       "asymmetry detection: the auxiliary vector |F| must reach this fraction of its value on a flat "
-                       "surface (0.5 flags the top row of still water and not the second, which reads 0.25 at r_e = 3.1 l0)",
-                       0.0, true, 1.0),
-                  real("thin film threshold", "0.85",
-                       "asymmetry detection: n* below this x n0 is surface whatever |F| (films and splash too thin to be "
-                       "one-sided)",
-                       0.0, true, 1.0)};
+  surface.keys = {
+      real("threshold", "0.97", "beta: a particle with n* < beta n0 is on the surface (p = 0)", 0.0, true, 1.0),
+      real("asymmetry threshold", "0.5",
+           "asymmetry detection: the auxiliary vector |F| must reach this fraction of its value on a flat "
+           "surface (0.5 flags the top row of still water and not the second, which reads 0.25 at r_e = 3.1 l0)",
+           0.0, true, 1.0),
+      real("thin film threshold", "0.85",
+           "asymmetry detection: n* below this x n0 is surface whatever |F| (films and splash too thin to be "
+           "one-sided)",
+           0.0, true, 1.0)};
 
   SectionSpec collision = section("collision", "Collision model (Koshizuka 1998 style).");
   collision.keys = {boolean("enabled", "true", "apply the collision model after the prediction"),
@@ -201,11 +201,12 @@ std::vector<SectionSpec> operatorSections() {
              "neighbourhood = eq. (3) as printed, which makes the CMPS gradient of a linear field vanish "
              "(see docs/methods.md)",
              {"global", "neighbourhood"}),
-      underMethod(real("mixed source coefficient", "0.0",
-                       "gamma: HS source + gamma * MPS source (0 = the CMPS-HS paper's pure HS source); it restores a drifted "
-                       "number density, which the HS source alone does not",
-                       0.0, false, 1.0),
-                  "enhanced", "0.01"),
+      underMethod(
+          real("mixed source coefficient", "0.0",
+               "gamma: HS source + gamma * MPS source (0 = the CMPS-HS paper's pure HS source); it restores a drifted "
+               "number density, which the HS source alone does not",
+               0.0, false, 1.0),
+          "enhanced", "0.01"),
       real("artificial compressibility", "0.0", "alpha [1/Pa]: adds -(rho/dt^2) alpha p_i to the PPE", 0.0),
       real("higher-order laplacian coefficient", "2.0",
            "c of HL, (c / n0) sum (p_j - p_i) r_e / r^3: 2 is exact in the continuum and matches the HS divergence "
@@ -218,8 +219,8 @@ std::vector<SectionSpec> operatorSections() {
 
   SectionSpec stabilization = section("dynamic stabilization", "Dynamic stabilization (the DS stabilizer).");
   stabilization.keys = {real("distance", "0.8",
-                             "pairs closer than this x l0 are moved apart to it along their line of centres", 0.0,
-                             true, 1.0)};
+                             "pairs closer than this x l0 are moved apart to it along their line of centres", 0.0, true,
+                             1.0)};
 
   SectionSpec shifting = section("shifting", "Particle shifting (scheme/shifting: optimized).");
   shifting.keys = {positive("coefficient", "2.0",
@@ -232,8 +233,8 @@ std::vector<SectionSpec> operatorSections() {
 SectionSpec timeSection() {
   SectionSpec time = section("time", "Time stepping.", true);
   time.keys = {positive("end", "", "simulated end time [s]"),
-               choice("step control", "fixed", "fixed: dt every step; courant: dt = min(dt, C l0 / u_max, 0.25 l0^2/nu)",
-                      {"fixed", "courant"}),
+               choice("step control", "fixed",
+                      "fixed: dt every step; courant: dt = min(dt, C l0 / u_max, 0.25 l0^2/nu)", {"fixed", "courant"}),
                positive("dt", "", "time step [s] (the largest step with courant control)"),
                real("courant number", "0.2", "C of the courant step control", 0.0, true, 1.0)};
   SectionSpec fineWindow = section(
@@ -241,13 +242,12 @@ SectionSpec timeSection() {
       "A window of simulated time (an impact, say) run with a smaller time step and written more often. The step "
       "tapers into and out of it by about 5 % a step (dt <= window dt + 0.05 x the time to the window) and lands "
       "on its start. Its required keys are needed only when it is enabled.");
-  fineWindow.keys = {
-      boolean("enabled", "false", "use the fine window"),
-      real("start", "", "start of the window [s]", 0.0),
-      positive("end", "", "end of the window [s]"),
-      positive("dt", "", "largest time step inside the window [s] (courant control still applies)"),
-      real("probe interval", "0.0", "probe and sensor rows inside the window [s]; 0: every step", 0.0),
-      real("snapshot interval", "0.0", "HDF5 snapshots inside the window [s]; 0: as outside", 0.0)};
+  fineWindow.keys = {boolean("enabled", "false", "use the fine window"),
+                     real("start", "", "start of the window [s]", 0.0),
+                     positive("end", "", "end of the window [s]"),
+                     positive("dt", "", "largest time step inside the window [s] (courant control still applies)"),
+                     real("probe interval", "0.0", "probe and sensor rows inside the window [s]; 0: every step", 0.0),
+                     real("snapshot interval", "0.0", "HDF5 snapshots inside the window [s]; 0: as outside", 0.0)};
   time.sections = {fineWindow};
   return time;
 }
@@ -294,13 +294,14 @@ SectionSpec geometrySection() {
       false, SectionKind::Collection);
   obstacles.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
                     integer("wall layers", "2", layersDoc, 1, 10), integer("dummy layers", "2", dummyDoc, 0, 10)};
-  SectionSpec fluidPolygons = section(
-      "fluid polygons",
-      "Named polygons of fluid: the lattice points inside the polygon and below its still water level that are "
-      "not behind a wall or inside an obstacle. Fluid regions must not overlap each other.",
-      false, SectionKind::Collection);
-  fluidPolygons.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
-                        real("still water level", "inf", "fill only below this height [m] (leave it out to fill the whole polygon)")};
+  SectionSpec fluidPolygons =
+      section("fluid polygons",
+              "Named polygons of fluid: the lattice points inside the polygon and below its still water level that are "
+              "not behind a wall or inside an obstacle. Fluid regions must not overlap each other.",
+              false, SectionKind::Collection);
+  fluidPolygons.keys = {
+      realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
+      real("still water level", "inf", "fill only below this height [m] (leave it out to fill the whole polygon)")};
   SectionSpec geometry = section("geometry", "The walls (tank, wall polylines, obstacles) and the fluid.", true);
   geometry.keys = {realList("lattice origin", "[0, 0]",
                             "a corner of the particle lattice [x, y] [m] when the tank is disabled (with the tank "
@@ -311,18 +312,18 @@ SectionSpec geometrySection() {
 
 //! What is measured: probes, pressure and force sensors, wave gauges, the surge front.
 std::vector<SectionSpec> measurementSections() {
-  SectionSpec probes = section("probes", "Named probes: the particle nearest to (x, y) at t = 0, followed in time.", false,
-                     SectionKind::Collection);
+  SectionSpec probes = section("probes", "Named probes: the particle nearest to (x, y) at t = 0, followed in time.",
+                               false, SectionKind::Collection);
   probes.keys = {real("x", "", "x of the point [m]"), real("y", "", "y of the point [m]"),
                  choice("kind", "any", "which particles may be chosen", {"any", "fluid", "wall"})};
 
-  SectionSpec pressureSensors = section(
-      "pressure sensors",
-      "Named wall pressure sensors, like a laboratory transducer: a point on a wall surface (within l0/2 of an "
-      "inner face) and a radius. sensors.csv gets two columns: '<name> raw', the pressure of the nearest wall "
-      "particle, and '<name> average', the (1 - r/R)^2-weighted mean over the wall and fluid particles within "
-      "the radius.",
-      false, SectionKind::Collection);
+  SectionSpec pressureSensors =
+      section("pressure sensors",
+              "Named wall pressure sensors, like a laboratory transducer: a point on a wall surface (within l0/2 of an "
+              "inner face) and a radius. sensors.csv gets two columns: '<name> raw', the pressure of the nearest wall "
+              "particle, and '<name> average', the (1 - r/R)^2-weighted mean over the wall and fluid particles within "
+              "the radius.",
+              false, SectionKind::Collection);
   pressureSensors.keys = {real("x", "", "x of the sensor's centre [m]"), real("y", "", "y of the sensor's centre [m]"),
                           positive("radius", "", "radius R of the averaging disc [m], at least the spacing")};
   SectionSpec forceSensors = section(
@@ -333,24 +334,26 @@ std::vector<SectionSpec> measurementSections() {
       false, SectionKind::Collection);
   forceSensors.keys = {real("x0", "", "x of the segment's first end [m]"), real("y0", "", "y of the first end [m]"),
                        real("x1", "", "x of the second end [m]"), real("y1", "", "y of the second end [m]")};
-  SectionSpec waveGauges = section(
-      "wave gauges", "Named surface gauges: sensors.csv gets '<name>', the water level at x [m]. The top measure: "
-                     "the highest fluid surface (the top of the highest fluid particle, y + l0/2) within l0 of x; "
-                     "empty (nan) where no water is. The volume measure, like a laboratory gauge that averages "
-                     "over its width: the floor plus the fluid area per unit length of a strip 4 l0 wide, each "
-                     "particle counting l0^2 with a hat weight 1 - |x_j - x| / (2 l0), so that a particle "
-                     "crossing the strip's edge changes nothing at once; for a flat floor, at least 2 l0 from the side "
-                     "walls.",
-      false, SectionKind::Collection);
-  waveGauges.keys = {real("x", "", "x of the gauge [m], inside the tank"),
-                     choice("measure", "top", "top: the highest particle; volume: the strip's water volume",
-                            {"top", "volume"}),
-                     real("floor", "0.0", "elevation of the (flat) floor under a volume gauge [m]")};
-  SectionSpec surgeFront = section(
-      "surge front", "The leading edge of the fluid body moving in +x: sensors.csv gets 'surge front' [m], the "
-                     "right edge (x + l0/2) of the body: each fluid particle covers l0 in x, the body is the covered "
-                     "stretch that starts at the fluid's left end, and an uncovered gap of 2 l0 or more ends it, so "
-                     "splash ahead of the front is ignored.");
+  SectionSpec waveGauges =
+      section("wave gauges",
+              "Named surface gauges: sensors.csv gets '<name>', the water level at x [m]. The top measure: "
+              "the highest fluid surface (the top of the highest fluid particle, y + l0/2) within l0 of x; "
+              "empty (nan) where no water is. The volume measure, like a laboratory gauge that averages "
+              "over its width: the floor plus the fluid area per unit length of a strip 4 l0 wide, each "
+              "particle counting l0^2 with a hat weight 1 - |x_j - x| / (2 l0), so that a particle "
+              "crossing the strip's edge changes nothing at once; for a flat floor, at least 2 l0 from the side "
+              "walls.",
+              false, SectionKind::Collection);
+  waveGauges.keys = {
+      real("x", "", "x of the gauge [m], inside the tank"),
+      choice("measure", "top", "top: the highest particle; volume: the strip's water volume", {"top", "volume"}),
+      real("floor", "0.0", "elevation of the (flat) floor under a volume gauge [m]")};
+  SectionSpec surgeFront =
+      section("surge front",
+              "The leading edge of the fluid body moving in +x: sensors.csv gets 'surge front' [m], the "
+              "right edge (x + l0/2) of the body: each fluid particle covers l0 in x, the body is the covered "
+              "stretch that starts at the fluid's left end, and an uncovered gap of 2 l0 or more ends it, so "
+              "splash ahead of the front is ignored.");
   surgeFront.keys = {boolean("enabled", "false", "track the surge front")};
   return {probes, pressureSensors, forceSensors, waveGauges, surgeFront};
 }
@@ -381,23 +384,25 @@ SectionSpec wavemakerSection() {
 //! How the run is carried out: output, solver, distribution.
 std::vector<SectionSpec> runSections() {
   SectionSpec output = section("output", "What is written, and how often.");
-  output.keys = {text("directory", "output", "run directory (the command line's --output overrides it)"),
-                 real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only",
-                      0.0),
-                 real("probe interval", "0.0",
-                      "simulated time between rows of probes.csv and sensors.csv [s]; 0: every step", 0.0),
-                 real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0),
-                 boolean("step log", "true",
-                         "write steps.csv: one row per step with dt, PPE iterations and residual, surface, "
-                         "collision and isolated particle counts, migrations, ghosts and load imbalance")};
+  output.keys = {
+      text("directory", "output", "run directory (the command line's --output overrides it)"),
+      real("snapshot interval", "0.05", "simulated time between HDF5 snapshots [s]; 0: first and last only", 0.0),
+      real("probe interval", "0.0", "simulated time between rows of probes.csv and sensors.csv [s]; 0: every step",
+           0.0),
+      real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0),
+      boolean("step log", "true",
+              "write steps.csv: one row per step with dt, PPE iterations and residual, surface, "
+              "collision and isolated particle counts, migrations, ghosts and load imbalance")};
 
-  SectionSpec belos = section("Belos", "Belos CG parameters, passed through (defaults: Convergence Tolerance 1e-8, "
-                             "Maximum Iterations 500, residual scaled by the norm of the right-hand side).",
-                    false, SectionKind::FreeForm);
-  SectionSpec muelu = section("MueLu", "MueLu parameters, passed through (defaults: smoothed aggregation with weak "
-                             "connections dropped, aggregation: drop tol 0.01; symmetric Gauss-Seidel smoother; "
-                             "repartitioning onto one rank for the KLU2 coarse solve).",
-                    false, SectionKind::FreeForm);
+  SectionSpec belos = section("Belos",
+                              "Belos CG parameters, passed through (defaults: Convergence Tolerance 1e-8, "
+                              "Maximum Iterations 500, residual scaled by the norm of the right-hand side).",
+                              false, SectionKind::FreeForm);
+  SectionSpec muelu = section("MueLu",
+                              "MueLu parameters, passed through (defaults: smoothed aggregation with weak "
+                              "connections dropped, aggregation: drop tol 0.01; symmetric Gauss-Seidel smoother; "
+                              "repartitioning onto one rank for the KLU2 coarse solve).",
+                              false, SectionKind::FreeForm);
   SectionSpec solver = section("solver", "The pressure solve: Belos CG preconditioned by MueLu.");
   solver.keys = {choice("failure policy", "abort",
                         "abort: stop the run with exit code 3 when a solve does not converge; continue: "
@@ -416,11 +421,12 @@ std::vector<SectionSpec> runSections() {
                       1.0)};
   solver.sections = {belos, muelu};
 
-  SectionSpec distribution = section(
-      "distribution", "How particles are shared among MPI ranks: one box of the plane per rank, from Zoltan2 "
-                      "multi-jagged on weighted particle coordinates. The weights and the threshold matter on several "
-                      "ranks only; the skin's limit on the distance a particle moves in a step applies on any number, "
-                      "so that a case that runs on one rank runs on many.");
+  SectionSpec distribution =
+      section("distribution",
+              "How particles are shared among MPI ranks: one box of the plane per rank, from Zoltan2 "
+              "multi-jagged on weighted particle coordinates. The weights and the threshold matter on several "
+              "ranks only; the skin's limit on the distance a particle moves in a step applies on any number, "
+              "so that a case that runs on one rank runs on many.");
   distribution.keys = {
       real("halo skin", "1.0",
            "ghosts reach this far beyond the largest radius [multiples of spacing]; a particle may move at most "
@@ -542,14 +548,16 @@ void checkValue(const Teuchos::ParameterEntry& entry, const KeySpec& key, Teucho
       else fail(source, path, "expected a real number, got " + got);
       if (!std::isfinite(value)) fail(source, path, "must be finite, got " + got);
       const bool tooLow = key.minimumExclusive ? !(value > key.minimum) : !(value >= key.minimum);
-      if (tooLow || value > key.maximum) fail(source, path, "value " + describeValue(entry) + " out of range (" + rangeText(key) + ")");
+      if (tooLow || value > key.maximum)
+        fail(source, path, "value " + describeValue(entry) + " out of range (" + rangeText(key) + ")");
       out.set(key.name, value);
       return;
     }
     case ValueType::Integer: {
       if (any.type() != typeid(int)) fail(source, path, "expected an integer, got " + got);
       const int value = Teuchos::any_cast<int>(any);
-      if (value < key.minimum || value > key.maximum) fail(source, path, "value " + std::to_string(value) + " out of range (" + rangeText(key) + ")");
+      if (value < key.minimum || value > key.maximum)
+        fail(source, path, "value " + std::to_string(value) + " out of range (" + rangeText(key) + ")");
       out.set(key.name, value);
       return;
     }
@@ -624,7 +632,8 @@ void validateKeys(const Teuchos::ParameterList& in, Teuchos::ParameterList& out,
   for (const auto& key : keys) {
     const std::string keyPath = path + "/" + key.name;
     if (in.isParameter(key.name)) {
-      if (in.isSublist(key.name)) fail(source, keyPath, "expected a " + std::string(typeName(key.type)) + " value, got a section");
+      if (in.isSublist(key.name))
+        fail(source, keyPath, "expected a " + std::string(typeName(key.type)) + " value, got a section");
       checkValue(in.getEntry(key.name), key, out, source, keyPath);
     } else if (key.defaultValue.empty() && relaxed) {
       KeySpec zero = key;
@@ -718,8 +727,8 @@ long long wholeSpacings(double length, double spacing, const std::string& source
   const double nearest = std::round(count);
   if (std::abs(count - nearest) > 1.0e-6 * std::max(1.0, nearest)) {
     std::ostringstream msg;
-    msg << "length " << length << " m is not a whole number of spacings l0 = " << spacing << " m (nearest: "
-        << std::floor(count) * spacing << " or " << std::ceil(count) * spacing << ")";
+    msg << "length " << length << " m is not a whole number of spacings l0 = " << spacing
+        << " m (nearest: " << std::floor(count) * spacing << " or " << std::ceil(count) * spacing << ")";
     fail(source, path, msg.str());
   }
   return static_cast<long long>(nearest);
@@ -749,7 +758,10 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     height = infinity;
   }
 
-  struct Block { std::string name; double xa, xb, ya, yb; };
+  struct Block {
+    std::string name;
+    double xa, xb, ya, yb;
+  };
   std::vector<Block> blocks;
   const auto& fluid = c.sublist("geometry").sublist("fluid");
   for (auto it = fluid.begin(); it != fluid.end(); ++it) {
@@ -773,8 +785,8 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     wholeSpacings(block.ya - y0, l0, source, path + "/y min");
     wholeSpacings(block.yb - y0, l0, source, path + "/y max");
     for (const auto& other : blocks) {
-      const bool overlap = block.xa < other.xb - slack && other.xa < block.xb - slack &&
-                           block.ya < other.yb - slack && other.ya < block.yb - slack;
+      const bool overlap = block.xa < other.xb - slack && other.xa < block.xb - slack && block.ya < other.yb - slack &&
+                           other.ya < block.yb - slack;
       if (overlap) fail(source, path, "overlaps fluid block '" + other.name + "'");
     }
     blocks.push_back(block);
@@ -922,14 +934,16 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
     if (section->kind == SectionKind::Collection) continue;  // parts[k] names an item
     const SectionSpec* next = nullptr;
     for (const auto& s : section->sections) next = s.name == parts[k] ? &s : next;
-    if (next == nullptr) throw CaseError("--set " + assignment + ": unknown section '" + parts[k] + "' (" + validNames(*section) + ")");
+    if (next == nullptr)
+      throw CaseError("--set " + assignment + ": unknown section '" + parts[k] + "' (" + validNames(*section) + ")");
     section = next;
     freeForm = section->kind == SectionKind::FreeForm;
   }
   const KeySpec* key = nullptr;
   if (!freeForm) {
     for (const auto& k : section->keys) key = k.name == parts.back() ? &k : key;
-    if (key == nullptr) throw CaseError("--set " + assignment + ": unknown key '" + parts.back() + "' (" + validNames(*section) + ")");
+    if (key == nullptr)
+      throw CaseError("--set " + assignment + ": unknown key '" + parts.back() + "' (" + validNames(*section) + ")");
   }
   setTyped(*list, parts.back(), value, key, assignment);
 }

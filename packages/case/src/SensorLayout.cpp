@@ -58,8 +58,8 @@ const WallFace& faceUnder(const std::vector<WallFace>& faces, double x, double y
 //! A pressure sensor: within l0/2 of a wall face, radius at least l0; its raw column's particle is
 //! the nearest wall particle (ties: the lowest id).
 PressureSensor placePressureSensor(const std::string& name, const Teuchos::ParameterList& item, const std::string& path,
-                                    const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial,
-                                    double l0, const std::string& source) {
+                                   const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial,
+                                   double l0, const std::string& source) {
   PressureSensor s{name, item.get<double>("x"), item.get<double>("y"), item.get<double>("radius"), -1, ""};
   if (s.radius < l0 * (1.0 - 1.0e-9)) {
     std::ostringstream msg;
@@ -82,10 +82,10 @@ PressureSensor placePressureSensor(const std::string& name, const Teuchos::Param
 
 //! A force sensor: both ends on one wall face; the surface-layer wall particles it sums.
 ForceSensor placeForceSensor(const std::string& name, const Teuchos::ParameterList& item, const std::string& path,
-                              const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial,
-                              double l0, const std::string& source) {
-  ForceSensor s{name, item.get<double>("x0"), item.get<double>("y0"), item.get<double>("x1"),
-                item.get<double>("y1"), "", {}};
+                             const std::vector<WallFace>& faces, const std::vector<SeedParticle>& initial, double l0,
+                             const std::string& source) {
+  ForceSensor s{
+      name, item.get<double>("x0"), item.get<double>("y0"), item.get<double>("x1"), item.get<double>("y1"), "", {}};
   const WallFace& nearFirst = faceUnder(faces, s.x0, s.y0, l0, source, path + " (first end)");
   const WallFace& nearSecond = faceUnder(faces, s.x1, s.y1, l0, source, path + " (second end)");
   // An end at a corner is on two faces: take the face both ends lie on.
@@ -188,16 +188,17 @@ SensorLayout placeSensors(const Teuchos::ParameterList& c, const CaseGeometry& g
                 spec.get<double>("floor")};
     if (!(g.x > layout.xMin && g.x < layout.xMax)) {
       std::ostringstream msg;
-      msg << source << ": " << path << "/x: " << g.x << " m is outside " << rangeName << " (" << layout.xMin << ", " << layout.xMax
-          << ")";
+      msg << source << ": " << path << "/x: " << g.x << " m is outside " << rangeName << " (" << layout.xMin << ", "
+          << layout.xMax << ")";
       throw CaseError(msg.str());
     }
     // A strip that reaches the face exactly is whole: allow the round-off of x and the spacing.
     const double slack = 1.0e-9 * layout.spacing;
-    if (g.volume && (g.x - 2.0 * layout.spacing < layout.xMin - slack || g.x + 2.0 * layout.spacing > layout.xMax + slack)) {
+    if (g.volume &&
+        (g.x - 2.0 * layout.spacing < layout.xMin - slack || g.x + 2.0 * layout.spacing > layout.xMax + slack)) {
       std::ostringstream msg;
-      msg << source << ": " << path << ": a volume gauge at x = " << g.x << " m is within 2 l0 (" << 2.0 * layout.spacing
-          << " m) of " << rangeName << "'s ends (" << layout.xMin << ", " << layout.xMax
+      msg << source << ": " << path << ": a volume gauge at x = " << g.x << " m is within 2 l0 ("
+          << 2.0 * layout.spacing << " m) of " << rangeName << "'s ends (" << layout.xMin << ", " << layout.xMax
           << "): its strip would be cut and read low; move it or use measure: top";
       throw CaseError(msg.str());
     }
@@ -237,7 +238,8 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
       if (wanted == "fluid" && kind != kindCode(ParticleKind::Fluid)) continue;
       if (wanted == "wall" && kind != kindCode(ParticleKind::Wall)) continue;
       const double d = std::hypot(particles[i].x - probe.x, particles[i].y - probe.y);
-      if (d < best - 1.0e-12 * l0 || (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < probe.globalId)) {
+      if (d < best - 1.0e-12 * l0 ||
+          (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < probe.globalId)) {
         best = d;
         probe.globalId = static_cast<long long>(i);
         index = i;
@@ -245,8 +247,9 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
     }
     if (!(best <= l0)) {
       std::ostringstream msg;
-      msg << source << ": " << caseRootName << "/probes/" << probe.name << ": no " << (wanted == "any" ? "" : wanted + " ")
-          << "particle within one spacing (" << l0 << " m) of (" << probe.x << ", " << probe.y << ")";
+      msg << source << ": " << caseRootName << "/probes/" << probe.name << ": no "
+          << (wanted == "any" ? "" : wanted + " ") << "particle within one spacing (" << l0 << " m) of (" << probe.x
+          << ", " << probe.y << ")";
       throw CaseError(msg.str());
     }
     probe.distance = best;

@@ -20,7 +20,9 @@ const char* statusName(RunStatus s) {
 
 // The scheme's components by their case-file names.
 Json schemeSummary(const Method& m) {
-  const char* gradient = m.gradient == GradientModel::MPS ? "MPS" : m.gradient == GradientModel::CMPS ? "CMPS" : "difference";
+  const char* gradient = m.gradient == GradientModel::MPS    ? "MPS"
+                         : m.gradient == GradientModel::CMPS ? "CMPS"
+                                                             : "difference";
   const char* stabilizer = m.stabilizer == ParticleStabilizer::Collision ? "collision"
                            : m.stabilizer == ParticleStabilizer::Dynamic ? "DS"
                                                                          : "none";
@@ -53,17 +55,25 @@ Json optionsSummary(const MpsParameters& p, const Method& m, const TimeSettings&
 }
 
 Json phaseSummary(const PhaseTimes& t) {
-  return Json{{"distribution", t.distribution},     {"neighbor search", t.neighborSearch},
-              {"operators", t.operators},           {"matrix assembly", t.assembly},
-              {"preconditioner setup", t.preconditionerSetup}, {"solve", t.solve},
+  return Json{{"distribution", t.distribution},
+              {"neighbor search", t.neighborSearch},
+              {"operators", t.operators},
+              {"matrix assembly", t.assembly},
+              {"preconditioner setup", t.preconditionerSetup},
+              {"solve", t.solve},
               {"output", t.output}};
 }
 
 Json probesSummary(const std::vector<Probe>& probes) {
   Json list = Json::array();
   for (const auto& p : probes) {
-    list.push_back(Json{{"name", p.name}, {"x", p.x}, {"y", p.y}, {"particle id", p.globalId},
-                        {"distance", p.distance}, {"particle x", p.particleX}, {"particle y", p.particleY}});
+    list.push_back(Json{{"name", p.name},
+                        {"x", p.x},
+                        {"y", p.y},
+                        {"particle id", p.globalId},
+                        {"distance", p.distance},
+                        {"particle x", p.particleX},
+                        {"particle y", p.particleY}});
   }
   return list;
 }
@@ -72,11 +82,18 @@ Json probesSummary(const std::vector<Probe>& probes) {
 Json sensorsSummary(const Sensors& sensors) {
   Json list = Json::array();
   for (const auto& p : sensors.pressureSensors()) {
-    list.push_back(Json{{"name", p.name}, {"type", "pressure"}, {"x", p.x}, {"y", p.y}, {"radius", p.radius},
-                        {"face", p.face}, {"raw particle id", p.wallParticle}});
+    list.push_back(Json{{"name", p.name},
+                        {"type", "pressure"},
+                        {"x", p.x},
+                        {"y", p.y},
+                        {"radius", p.radius},
+                        {"face", p.face},
+                        {"raw particle id", p.wallParticle}});
   }
   for (const auto& f : sensors.forceSensors()) {
-    list.push_back(Json{{"name", f.name}, {"type", "force"}, {"face", f.face},
+    list.push_back(Json{{"name", f.name},
+                        {"type", "force"},
+                        {"face", f.face},
                         {"wall particles", static_cast<long long>(f.wallParticles.size())}});
   }
   for (const auto& g : sensors.waveGauges()) {
@@ -95,10 +112,17 @@ Json wavemakerSummary(const WavemakerSettings& w) {
   wavemaker["paddle particles"] = static_cast<long long>(w.paddleIds.size());
   const RegularWaveDesign& d = w.design;
   if (d.period > 0.0) {
-    wavemaker.update(Json{{"height", d.height}, {"period", d.period}, {"depth", d.depth},
-                          {"wavelength", d.wavelength}, {"kh", d.kh}, {"height over stroke", d.heightOverStroke},
-                          {"first-order stroke", d.stroke}, {"stroke", w.stroke}, {"steepness", d.steepness},
-                          {"steepness limit", d.steepnessLimit}, {"ursell number", d.ursell},
+    wavemaker.update(Json{{"height", d.height},
+                          {"period", d.period},
+                          {"depth", d.depth},
+                          {"wavelength", d.wavelength},
+                          {"kh", d.kh},
+                          {"height over stroke", d.heightOverStroke},
+                          {"first-order stroke", d.stroke},
+                          {"stroke", w.stroke},
+                          {"steepness", d.steepness},
+                          {"steepness limit", d.steepnessLimit},
+                          {"ursell number", d.ursell},
                           {"breaks", d.breaks()}});
   }
   return wavemaker;
@@ -115,8 +139,8 @@ void Simulation::writeSummary() const {
   if (comm_->getRank() != 0) return;
   const RunStatistics& s = statistics_;
   const double steps = static_cast<double>(std::max<long long>(s.steps, 1));
-  const Json particles{{"fluid", counts_.fluid}, {"wall", counts_.wall}, {"dummy", counts_.dummy},
-                       {"total", counts_.total()}};
+  const Json particles{
+      {"fluid", counts_.fluid}, {"wall", counts_.wall}, {"dummy", counts_.dummy}, {"total", counts_.total()}};
   const Json ppe{{"unknowns", counts_.fluid + counts_.wall},
                  {"iterations mean", static_cast<double>(s.ppeIterationsTotal) / steps},
                  {"iterations max", s.ppeIterationsMax},

@@ -61,7 +61,8 @@ struct RunFiles {
     std::vector<std::string> names;
     for (const auto& p : probeList) names.push_back(p.name);
     probes = std::make_unique<ProbeWriter>(directory + "/probes.csv", names);
-    if (!sensorList.empty()) sensors = std::make_unique<ProbeWriter>(directory + "/sensors.csv", sensorList.columnNames());
+    if (!sensorList.empty())
+      sensors = std::make_unique<ProbeWriter>(directory + "/sensors.csv", sensorList.columnNames());
     if (logSteps) {
       steps = std::make_unique<ProbeWriter>(
           directory + "/steps.csv",
@@ -77,13 +78,13 @@ struct RunFiles {
   void record(double time, long long step, const StepReport& r, bool probeRow, const std::vector<double>& probeValues,
               const std::vector<double>& sensorValues) {
     if (steps) {
-      steps->record(time, {static_cast<double>(step), r.dt, static_cast<double>(r.solve.iterations),
-                           r.solve.relativeResidual, static_cast<double>(r.freeSurfaceParticles),
-                           static_cast<double>(r.stabilizedPairs), static_cast<double>(r.assembly.isolatedParticles),
-                           static_cast<double>(r.distribution.migrated), static_cast<double>(r.distribution.ghosts),
-                           r.distribution.imbalance, r.distribution.rebalanced ? 1.0 : 0.0,
-                           static_cast<double>(r.shiftedParticles), r.largestShift, r.kineticEnergy,
-                           r.potentialEnergy});
+      steps->record(
+          time,
+          {static_cast<double>(step), r.dt, static_cast<double>(r.solve.iterations), r.solve.relativeResidual,
+           static_cast<double>(r.freeSurfaceParticles), static_cast<double>(r.stabilizedPairs),
+           static_cast<double>(r.assembly.isolatedParticles), static_cast<double>(r.distribution.migrated),
+           static_cast<double>(r.distribution.ghosts), r.distribution.imbalance, r.distribution.rebalanced ? 1.0 : 0.0,
+           static_cast<double>(r.shiftedParticles), r.largestShift, r.kineticEnergy, r.potentialEnergy});
     }
     if (probes && probeRow) probes->record(time, probeValues);
     if (sensors && probeRow) sensors->record(time, sensorValues);
@@ -98,8 +99,7 @@ struct RunFiles {
 
 }  // namespace
 
-Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm,
-                       SimulationOptions options)
+Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options)
     : Simulation(describeCase(caseList, options.caseSource), std::move(comm), options) {}
 
 Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options)
@@ -129,8 +129,8 @@ Simulation::~Simulation() = default;
 double Simulation::fluidSpeed() const {
   const ParticleSet& p = distributed_->particles();
   const auto owned = std::make_pair(0, p.numOwned);
-  return globalMaximum(*comm_, maximumFluidSpeed(Kokkos::subview(p.velocity, owned, Kokkos::ALL),
-                                                 Kokkos::subview(p.kind, owned)));
+  return globalMaximum(
+      *comm_, maximumFluidSpeed(Kokkos::subview(p.velocity, owned, Kokkos::ALL), Kokkos::subview(p.kind, owned)));
 }
 
 std::vector<double> Simulation::probePressures() const {
@@ -157,8 +157,8 @@ double Simulation::nextTimeStep() const {
     // scatters the fluid (measured: the flip-through flume at l0 = 8 mm). With dt <= dt_w + a d, d the
     // distance in time to the window, successive steps shrink or grow by the factor (1 - a).
     constexpr double taper = 0.05;
-    const double distance = time_ < window.start ? window.start - time_
-                                                 : (window.contains(time_) ? 0.0 : time_ - window.end);
+    const double distance =
+        time_ < window.start ? window.start - time_ : (window.contains(time_) ? 0.0 : time_ - window.end);
     dt = std::min(dt, window.dt + taper * distance);
   }
   if (t.courantControl) {
@@ -199,8 +199,8 @@ StepReport Simulation::step() {
   if (!report.solve.converged) {
     ++statistics_.ppeFailures;
     std::ostringstream msg;
-    msg << "pressure solve did not converge at step " << statistics_.steps << " (t = " << time_ << " s): "
-        << report.solve.iterations << " iterations, relative residual " << report.solve.relativeResidual
+    msg << "pressure solve did not converge at step " << statistics_.steps << " (t = " << time_
+        << " s): " << report.solve.iterations << " iterations, relative residual " << report.solve.relativeResidual
         << " > tolerance " << solver_->tolerance();
     if (!report.solve.breakdown.empty()) msg << "; CG broke down: " << report.solve.breakdown;
     statistics_.failure = msg.str();
@@ -264,7 +264,8 @@ RunStatus Simulation::run() {
     while (time_ < end * (1.0 - 1.0e-12)) {
       report = step();
       const double t0 = wall();
-      if (!fineWindowEntered && case_.time.fineWindow.contains(time_)) {  // the window's rows and snapshots start at its start
+      if (!fineWindowEntered &&
+          case_.time.fineWindow.contains(time_)) {  // the window's rows and snapshots start at its start
         fineWindowEntered = true;
         nextProbe = std::min(nextProbe, time_);
         if (case_.time.fineWindow.snapshotInterval > 0.0) nextSnapshot = std::min(nextSnapshot, time_);
@@ -278,7 +279,8 @@ RunStatus Simulation::run() {
         nextProbe = nextOutputTime(time_, probeInterval, report.dt);
       }
       // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
-      agreeOnFailure(*comm_, [&] { files.record(time_, statistics_.steps, report, probeRow, probeValues, sensorValues); });
+      agreeOnFailure(*comm_,
+                     [&] { files.record(time_, statistics_.steps, report, probeRow, probeValues, sensorValues); });
       stepper_->phaseTimes().output += wall() - t0;
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
       if (reached(time_, nextSnapshot, report.dt) || last) {

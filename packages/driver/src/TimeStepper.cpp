@@ -10,8 +10,8 @@
 
 #include "trimps/operator/Collision.hpp"
 #include "trimps/operator/DynamicStabilization.hpp"
-#include "trimps/operator/GradientCorrection.hpp"
 #include "trimps/operator/ExplicitUpdate.hpp"
+#include "trimps/operator/GradientCorrection.hpp"
 #include "trimps/operator/Laplacian.hpp"
 #include "trimps/operator/NumberDensity.hpp"
 #include "trimps/operator/ParticleShifting.hpp"
@@ -59,8 +59,12 @@ TimeStepper::TimeStepper(DistributedParticles& particles, const MpsParameters& p
 
 void TimeStepper::resizeScratch(int n) {
   if (static_cast<int>(source_.extent(0)) == n) return;
-  auto vector = [n](const std::string& label) { return VectorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n); };
-  auto scalar = [n](const std::string& label) { return ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n); };
+  auto vector = [n](const std::string& label) {
+    return VectorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
+  };
+  auto scalar = [n](const std::string& label) {
+    return ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
+  };
   viscousAcceleration_ = vector("trimps::viscousAcceleration");
   velocityChange_ = vector("trimps::velocityChange");
   pressureGradient_ = vector("trimps::pressureGradient");
@@ -75,16 +79,19 @@ void TimeStepper::resizeScratch(int n) {
   asymmetry_ = (method_.surfaceDetection == SurfaceDetection::Asymmetry || method_.spacePotential)
                    ? vector("trimps::auxiliaryVector")
                    : VectorView();
-  correction_ = method_.gradientCorrection
-                    ? SymmetricTensorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::correctiveMatrix"), n)
-                    : SymmetricTensorView();
-  displacement_ = (method_.shifting || method_.stabilizer == ParticleStabilizer::Dynamic) ? vector("trimps::displacement")
-                                                                                          : VectorView();
+  correction_ =
+      method_.gradientCorrection
+          ? SymmetricTensorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::correctiveMatrix"), n)
+          : SymmetricTensorView();
+  displacement_ = (method_.shifting || method_.stabilizer == ParticleStabilizer::Dynamic)
+                      ? vector("trimps::displacement")
+                      : VectorView();
 }
 
 void TimeStepper::updateNumberDensity() {
   const ParticleSet& p = particles_;
-  agreeOnFailure(*distributed_.comm(), [&] { neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId); });
+  agreeOnFailure(*distributed_.comm(),
+                 [&] { neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId); });
   computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, p.numberDensity);
 }
 
@@ -92,8 +99,9 @@ void TimeStepper::buildNeighbors(bool withCandidates) {
   ScopedPhase t("trimps::neighbors", times_.neighborSearch);
   const ParticleSet& p = particles_;
   // A non-finite position throws on one rank only; every rank must leave the step together.
-  agreeOnFailure(*distributed_.comm(),
-                 [&] { neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId, withCandidates); });
+  agreeOnFailure(*distributed_.comm(), [&] {
+    neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId, withCandidates);
+  });
 }
 
 void TimeStepper::redistribute(StepReport& report) {
@@ -102,7 +110,8 @@ void TimeStepper::redistribute(StepReport& report) {
   report.distribution = distributed_.redistribute();
   resizeScratch(p.size());
   const auto owned = std::make_pair(0, p.numOwned);
-  Kokkos::deep_copy(Kokkos::subview(startPosition_, owned, Kokkos::ALL), Kokkos::subview(p.position, owned, Kokkos::ALL));
+  Kokkos::deep_copy(Kokkos::subview(startPosition_, owned, Kokkos::ALL),
+                    Kokkos::subview(p.position, owned, Kokkos::ALL));
 }
 
 void TimeStepper::predict(double time, double dt) {
@@ -155,18 +164,20 @@ void TimeStepper::densityAndSurface(StepReport& report) {
   int surface = 0;
   if (method_.surfaceDetection == SurfaceDetection::Asymmetry) {
     auxiliaryVector(neighbors_, kernel, asymmetry_);
-    surface = detectFreeSurfaceByAsymmetry(Kokkos::subview(p.numberDensity, owned), asymmetry_, Kokkos::subview(p.kind, owned),
-                                           kernel, parameters_.freeSurfaceThreshold, parameters_.surfaceAsymmetryThreshold,
-                                           parameters_.thinFilmThreshold, Kokkos::subview(p.freeSurface, owned));
+    surface = detectFreeSurfaceByAsymmetry(Kokkos::subview(p.numberDensity, owned), asymmetry_,
+                                           Kokkos::subview(p.kind, owned), kernel, parameters_.freeSurfaceThreshold,
+                                           parameters_.surfaceAsymmetryThreshold, parameters_.thinFilmThreshold,
+                                           Kokkos::subview(p.freeSurface, owned));
   } else {
-    surface = detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),
-                                kernel.numberDensity, parameters_.freeSurfaceThreshold,
-                                Kokkos::subview(p.freeSurface, owned));
+    surface =
+        detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned), kernel.numberDensity,
+                          parameters_.freeSurfaceThreshold, Kokkos::subview(p.freeSurface, owned));
   }
   report.freeSurfaceParticles = static_cast<int>(globalSum(*distributed_.comm(), static_cast<long long>(surface)));
   if (method_.spacePotential) {
     if (method_.surfaceDetection != SurfaceDetection::Asymmetry) auxiliaryVector(neighbors_, kernel, asymmetry_);
-    markSpacePotential(asymmetry_, kernel, parameters_.surfaceAsymmetryThreshold, Kokkos::subview(p.freeSurface, owned));
+    markSpacePotential(asymmetry_, kernel, parameters_.surfaceAsymmetryThreshold,
+                       Kokkos::subview(p.freeSurface, owned));
   }
 }
 
@@ -181,8 +192,8 @@ void TimeStepper::assemblePressureEquation(double dt, StepReport& report) {
     poissonSource(method_.source, parameters_, dt, neighbors_, p.numberDensity, p.velocity, p.kind, work_, source_,
                   surfaceRows, method_.wallDivergenceSource);
     if (method_.errorCompensation)
-      addErrorCompensation(kernel, parameters_.density, dt, startNumberDensity_, startRate_, p.kind, source_, surfaceRows,
-                           method_.wallDivergenceSource);
+      addErrorCompensation(kernel, parameters_.density, dt, startNumberDensity_, startRate_, p.kind, source_,
+                           surfaceRows, method_.wallDivergenceSource);
   }
   {
     ScopedPhase t("trimps::distribution", times_.distribution);
@@ -197,7 +208,8 @@ void TimeStepper::assemblePressureEquation(double dt, StepReport& report) {
 }
 
 void TimeStepper::solvePressure(StepReport& report) {
-  report.solve = solver_.solve(poisson_.matrix(), poisson_.rightHandSide(), poisson_.solution(), poisson_.coordinates());
+  report.solve =
+      solver_.solve(poisson_.matrix(), poisson_.rightHandSide(), poisson_.solution(), poisson_.coordinates());
   times_.preconditionerSetup += report.solve.setupSeconds;
   times_.solve += report.solve.solveSeconds;
   ScopedPhase t("trimps::assembly", times_.assembly);
@@ -209,7 +221,8 @@ void TimeStepper::correct(double dt) {
   ParticleSet& p = particles_;
   SymmetricTensorView correction;
   if (method_.gradientCorrection) {
-    correctiveMatrix(neighbors_, parameters_.gradientKernel, parameters_.correctionDeterminantFloor, p.kind, correction_);
+    correctiveMatrix(neighbors_, parameters_.gradientKernel, parameters_.correctionDeterminantFloor, p.kind,
+                     correction_);
     correction = correction_;
   }
   pressureGradient(method_.gradient, parameters_.cmpsMinimum, neighbors_, parameters_.gradientKernel,
@@ -243,10 +256,9 @@ void TimeStepper::regularize(double dt, StepReport& report) {
       halo.refresh(p.position, p.velocity);
     }
     ScopedPhase t("trimps::operators", times_.operators);
-    const ShiftReport shift =
-        shiftParticles(neighbors_, parameters_.numberDensityKernel, parameters_.spacing, parameters_.shiftingCoefficient,
-                       parameters_.shiftingLimit, dt, p.kind, p.freeSurface, p.velocity, p.position,
-                       displacement_, velocityChange_);
+    const ShiftReport shift = shiftParticles(neighbors_, parameters_.numberDensityKernel, parameters_.spacing,
+                                             parameters_.shiftingCoefficient, parameters_.shiftingLimit, dt, p.kind,
+                                             p.freeSurface, p.velocity, p.position, displacement_, velocityChange_);
     report.shiftedParticles = static_cast<int>(globalSum(comm, static_cast<long long>(shift.shifted)));
     report.largestShift = globalMaximum(comm, shift.largestShift);
   }

@@ -9,7 +9,6 @@
 #include <sstream>
 #include <utility>
 
-
 namespace trimps {
 
 namespace {
@@ -310,7 +309,8 @@ void checkPolyline(const std::vector<Vec2>& pts, bool closed, const std::string&
     if (norm(b - a) <= 1.0e-9 * l0) {
       fail(path + "/points",
            "zero-length segment from vertex " + std::to_string(k) + " " + text(a) + " to vertex " +
-               std::to_string((k + 1) % n) + " " + text(b) + (closed && k + 1 == n ? " (the polygon closes itself: do not repeat the first point)" : ""));
+               std::to_string((k + 1) % n) + " " + text(b) +
+               (closed && k + 1 == n ? " (the polygon closes itself: do not repeat the first point)" : ""));
     }
   }
   const double eps = 1.0e-12 * l0 * l0;
@@ -366,12 +366,10 @@ std::string polygonsOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>&
 std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& g) {
   const double l0 = g.spacing;
   if (g.shapes.empty()) {
-    fail(g.path,
-         "has no wall: enable the tank or give at least one entry under walls or obstacles");
+    fail(g.path, "has no wall: enable the tank or give at least one entry under walls or obstacles");
   }
   if (g.fluids.empty()) {
-    fail(g.path,
-         "has no fluid: give at least one entry under fluid (boxes) or fluid polygons");
+    fail(g.path, "has no fluid: give at least one entry under fluid (boxes) or fluid polygons");
   }
   for (const auto& s : g.shapes) {
     if (s.kind != GeometryShape::Kind::Tank) checkPolyline(s.points, s.closed, s.path, l0);
@@ -400,9 +398,8 @@ std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& g) {
       for (const auto& ij : points) {
         if (!cells[q].count(ij)) continue;
         const Vec2 p = lat.at(ij.first, ij.second);
-        fail(region.path,
-             "overlaps fluid " + std::string(g.fluids[q].box ? "block" : "polygon") + " '" + g.fluids[q].name +
-                 "' (both hold the lattice point " + text(p) + ")");
+        fail(region.path, "overlaps fluid " + std::string(g.fluids[q].box ? "block" : "polygon") + " '" +
+                              g.fluids[q].name + "' (both hold the lattice point " + text(p) + ")");
       }
     }
   }

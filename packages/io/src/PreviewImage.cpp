@@ -21,7 +21,9 @@ namespace {
 constexpr int backgroundCode = 0, fluidCode = 1, dummyCode = 2, wallCode = 3, markerCode = 4;
 
 int codeOfKind(int kind) {
-  return kind == kindCode(ParticleKind::Wall) ? wallCode : kind == kindCode(ParticleKind::Dummy) ? dummyCode : fluidCode;
+  return kind == kindCode(ParticleKind::Wall)    ? wallCode
+         : kind == kindCode(ParticleKind::Dummy) ? dummyCode
+                                                 : fluidCode;
 }
 
 //! Rank 0's failure message (empty: none), thrown on every rank.

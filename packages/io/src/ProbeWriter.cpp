@@ -35,8 +35,7 @@ void checkColumnNames(const std::string& path, const std::vector<std::string>& n
 
 ProbeWriter::ProbeWriter(const std::string& path, const std::vector<std::string>& columnNames, int flushEvery)
     : path_(path), columnCount_(static_cast<int>(columnNames.size())), flushEvery_(flushEvery) {
-  if (flushEvery < 1)
-    throwProbeError(path, "flushEvery must be at least 1, got " + std::to_string(flushEvery));
+  if (flushEvery < 1) throwProbeError(path, "flushEvery must be at least 1, got " + std::to_string(flushEvery));
   checkColumnNames(path, columnNames);
   stream_.open(path, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!stream_.is_open()) throwProbeError(path, "cannot open the file for writing");

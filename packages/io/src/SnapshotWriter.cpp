@@ -148,8 +148,8 @@ void writeDataset(hid_t file, hid_t creation, hid_t transfer, const Collective& 
   const int rank = columns == 1 ? 1 : 2;
   const hsize_t dims[2] = {rows.total, columns};
   Hdf5Handle fileSpace(H5Screate_simple(rank, dims, nullptr), H5Sclose, collective, "H5Screate_simple " + dataset);
-  Hdf5Handle created(H5Dcreate2(file, name, fileType, fileSpace.get(), H5P_DEFAULT, creation, H5P_DEFAULT),
-                     H5Dclose, collective, "H5Dcreate2 " + dataset);
+  Hdf5Handle created(H5Dcreate2(file, name, fileType, fileSpace.get(), H5P_DEFAULT, creation, H5P_DEFAULT), H5Dclose,
+                     collective, "H5Dcreate2 " + dataset);
   // rows.total is the same on every rank, so either all ranks write or none does.
   if (rows.total == 0) return;
   const hsize_t start[2] = {rows.offset, 0}, count[2] = {rows.count, columns};
@@ -163,16 +163,16 @@ void writeDataset(hid_t file, hid_t creation, hid_t transfer, const Collective& 
   // HDF5 rejects a null buffer even where this rank writes nothing, and an empty vector may have one.
   const Value nothing{};
   const void* buffer = values.empty() ? static_cast<const void*>(&nothing) : values.data();
-  checkStatus(H5Dwrite(created.get(), memoryType, memorySpace.get(), fileSpace.get(), transfer, buffer),
-              collective, "H5Dwrite " + dataset);
+  checkStatus(H5Dwrite(created.get(), memoryType, memorySpace.get(), fileSpace.get(), transfer, buffer), collective,
+              "H5Dwrite " + dataset);
 }
 
 //! Every rank writes the same value: attributes are file metadata, which parallel HDF5 requires to
 //! be identical across ranks.
 void writeTimeAttribute(hid_t file, const Collective& collective, double time) {
   Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose, collective, "H5Screate(H5S_SCALAR)");
-  Hdf5Handle attribute(H5Acreate2(file, "time", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       H5Aclose, collective, "H5Acreate2 time");
+  Hdf5Handle attribute(H5Acreate2(file, "time", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                       collective, "H5Acreate2 time");
   checkStatus(H5Awrite(attribute.get(), H5T_NATIVE_DOUBLE, &time), collective, "H5Awrite time");
 }
 
@@ -217,9 +217,7 @@ RowBlock checkAndPlaceBlocks(const HostParticles& block, const std::vector<int>&
   const auto fail = [&](const std::string& what) {
     throw std::invalid_argument("trimps::SnapshotWriter: " + what + " ('" + collective.path + "')");
   };
-  const auto rankText = [&](int r) {
-    return collective.size > 1 ? " on rank " + std::to_string(r) : std::string();
-  };
+  const auto rankText = [&](int r) { return collective.size > 1 ? " on rank " + std::to_string(r) : std::string(); };
 
   for (int r = 0; r < collective.size; ++r) {
     if (!std::isfinite(doubleOf(timeBitsOn(r)))) {
@@ -239,9 +237,9 @@ RowBlock checkAndPlaceBlocks(const HostParticles& block, const std::vector<int>&
   for (int r = 0; r < collective.size; ++r) {
     if (sizeOn(r) == 0) continue;
     if (previous >= 0 && smallestIdOn(r) <= largestIdOn(previous)) {
-      fail("the blocks are not ordered by global id across ranks: the smallest id on rank " + std::to_string(r) +
-           ", " + std::to_string(smallestIdOn(r)) + ", is not larger than the largest id on rank " +
-           std::to_string(previous) + ", " + std::to_string(largestIdOn(previous)));
+      fail("the blocks are not ordered by global id across ranks: the smallest id on rank " + std::to_string(r) + ", " +
+           std::to_string(smallestIdOn(r)) + ", is not larger than the largest id on rank " + std::to_string(previous) +
+           ", " + std::to_string(largestIdOn(previous)));
     }
     previous = r;
   }
@@ -269,15 +267,14 @@ std::string snapshotFileName(int index) {
 //! One XDMF DataItem naming a dataset of a snapshot file.
 void appendDataItem(std::ostringstream& xml, const std::string& indentation, const std::string& dimensions,
                     const char* numberType, int precision, const std::string& file, const char* dataset) {
-  xml << indentation << "<DataItem Dimensions=\"" << dimensions << "\" NumberType=\"" << numberType
-      << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << file << ":/" << dataset << "</DataItem>\n";
+  xml << indentation << "<DataItem Dimensions=\"" << dimensions << "\" NumberType=\"" << numberType << "\" Precision=\""
+      << precision << "\" Format=\"HDF\">" << file << ":/" << dataset << "</DataItem>\n";
 }
 
 void appendAttribute(std::ostringstream& xml, const char* name, const char* attributeType,
-                     const std::string& dimensions, const char* numberType, int precision,
-                     const std::string& file, const char* dataset) {
-  xml << "        <Attribute Name=\"" << name << "\" AttributeType=\"" << attributeType
-      << "\" Center=\"Node\">\n";
+                     const std::string& dimensions, const char* numberType, int precision, const std::string& file,
+                     const char* dataset) {
+  xml << "        <Attribute Name=\"" << name << "\" AttributeType=\"" << attributeType << "\" Center=\"Node\">\n";
   appendDataItem(xml, "          ", dimensions, numberType, precision, file, dataset);
   xml << "        </Attribute>\n";
 }
@@ -290,8 +287,7 @@ std::string gridElement(const std::string& file, double time, long long particle
   std::ostringstream xml;
   xml << "      <Grid Name=\"" << fs::path(file).stem().string() << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << roundTripText(time) << "\"/>\n"
-      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-      << "\" NodesPerElement=\"1\">\n";
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
   appendDataItem(xml, "          ", n, "Int", 4, file, "connectivity");
   xml << "        </Topology>\n"
       << "        <Geometry GeometryType=\"XY\">\n";
@@ -416,7 +412,7 @@ void SnapshotWriter::write(const HostParticles& block, double time) {
       const Hdf5Handle datasetCreation = datasetCreationProperties(collective);
       const hid_t fileId = file.get(), untimed = datasetCreation.get(), collectiveTransfer = transfer.get();
       const auto dataset = [&](const char* name, hid_t fileType, hid_t memoryType, const auto& values,
-                             hsize_t columns) {
+                               hsize_t columns) {
         writeDataset(fileId, untimed, collectiveTransfer, collective, name, fileType, memoryType, values, rows,
                      columns);
       };

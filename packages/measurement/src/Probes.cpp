@@ -4,8 +4,8 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include <algorithm>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 namespace trimps {
 
@@ -24,7 +24,8 @@ std::vector<double> probePressures(const std::vector<Probe>& probes, const Parti
       local[count + k] = 1.0;
     }
   }
-  if (count > 0) Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(2 * count), local.data(), global.data());
+  if (count > 0)
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(2 * count), local.data(), global.data());
   for (size_t k = 0; k < count; ++k) {
     if (global[count + k] != 1.0) {
       std::ostringstream msg;

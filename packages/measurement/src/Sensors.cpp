@@ -34,11 +34,13 @@ double surgeFront(const Positions& position, const Kinds& kind, int n, double l0
   const double width = l0 / binsPerSpacing;
   const int bins = std::max(1, static_cast<int>(std::ceil((xMax - xMin) / width)));
   std::vector<int> occupied(bins, 0), occupiedAll(bins, 0);
-  auto binOf = [&](double x) { return std::min(bins - 1, std::max(0, static_cast<int>(std::floor((x - xMin) / width)))); };
+  auto binOf = [&](double x) {
+    return std::min(bins - 1, std::max(0, static_cast<int>(std::floor((x - xMin) / width))));
+  };
   for (int j = 0; j < n; ++j) {
     if (!isFluid(kind(j)) || !std::isfinite(position(j, 0))) continue;
     const int from = binOf(position(j, 0) - 0.5 * l0), to = binOf(position(j, 0) + 0.5 * l0);
-    for (int b = from; b < to; ++b) occupied[b] = 1;   // [from, to): the l0 the particle covers
+    for (int b = from; b < to; ++b) occupied[b] = 1;  // [from, to): the l0 the particle covers
     occupied[binOf(position(j, 0))] = 1;
   }
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, bins, occupied.data(), occupiedAll.data());
@@ -116,7 +118,8 @@ std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& 
     maxima.push_back(top);
   }
   std::vector<double> globalSums(sums.size()), globalMaxima(maxima.size());
-  if (!sums.empty()) Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(sums.size()), sums.data(), globalSums.data());
+  if (!sums.empty())
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(sums.size()), sums.data(), globalSums.data());
   if (!maxima.empty())
     Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, static_cast<int>(maxima.size()), maxima.data(), globalMaxima.data());
 

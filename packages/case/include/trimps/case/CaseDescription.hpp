@@ -30,8 +30,8 @@ struct FineWindow {
 
 struct TimeSettings {
   double end = 0.0;
-  double dt = 0.0;               //!< the largest step
-  bool courantControl = false;   //!< step control: courant
+  double dt = 0.0;              //!< the largest step
+  bool courantControl = false;  //!< step control: courant
   double courantNumber = 0.0;
   FineWindow fineWindow;
 };
@@ -58,17 +58,17 @@ struct OutputSettings {
 //! The paddle: the tank's left wall above the floor, moved with the case's motion.
 struct WavemakerSettings {
   bool enabled = false;
-  std::string motion;              //!< "regular" or "table"
-  RegularWaveDesign design;        //!< regular waves: the first-order design
-  double stroke = 0.0;             //!< the stroke the paddle moves with (the design's or the case's)
-  std::string description;         //!< the design and its checks, for the run's log
-  std::vector<long long> paddleIds;  //!< sorted global ids of the paddle's particles
+  std::string motion;                           //!< "regular" or "table"
+  RegularWaveDesign design;                     //!< regular waves: the first-order design
+  double stroke = 0.0;                          //!< the stroke the paddle moves with (the design's or the case's)
+  std::string description;                      //!< the design and its checks, for the run's log
+  std::vector<long long> paddleIds;             //!< sorted global ids of the paddle's particles
   std::function<PaddleState(double)> motionAt;  //!< displacement from rest and velocity at t
 };
 
 struct CaseDescription {
-  std::string source;                  //!< the case's name in messages
-  Teuchos::ParameterList validated;    //!< the complete case, every default filled in (for the record)
+  std::string source;                //!< the case's name in messages
+  Teuchos::ParameterList validated;  //!< the complete case, every default filled in (for the record)
   Method method;
   MpsParameters parameters;
   TimeSettings time;

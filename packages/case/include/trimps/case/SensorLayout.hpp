@@ -16,9 +16,9 @@ namespace trimps {
 //! A probe: a named particle, chosen by position at t = 0 and followed by global id.
 struct Probe {
   std::string name;
-  double x = 0.0, y = 0.0;  //!< the requested point
-  long long globalId = -1;  //!< the particle followed
-  double distance = 0.0;    //!< from the point to the chosen particle at t = 0
+  double x = 0.0, y = 0.0;                  //!< the requested point
+  long long globalId = -1;                  //!< the particle followed
+  double distance = 0.0;                    //!< from the point to the chosen particle at t = 0
   double particleX = 0.0, particleY = 0.0;  //!< the chosen particle's position at t = 0
 };
 

@@ -27,12 +27,12 @@ struct RegularWaveDesign {
   double wavelength = 0.0;  //!< 2 pi / k
   double kh = 0.0;
   double heightOverStroke = 0.0;
-  double stroke = 0.0;          //!< S, the paddle's full excursion [m]
-  double steepness = 0.0;       //!< H / L
-  double steepnessLimit = 0.0;  //!< Miche: 0.142 tanh(kh)
-  double depthRatio = 0.0;      //!< H / h
+  double stroke = 0.0;            //!< S, the paddle's full excursion [m]
+  double steepness = 0.0;         //!< H / L
+  double steepnessLimit = 0.0;    //!< Miche: 0.142 tanh(kh)
+  double depthRatio = 0.0;        //!< H / h
   double depthRatioLimit = 0.78;  //!< McCowan's solitary-wave breaking limit
-  double ursell = 0.0;          //!< H L^2 / h^3: above about 26, first-order (Stokes) theory is poor
+  double ursell = 0.0;            //!< H L^2 / h^3: above about 26, first-order (Stokes) theory is poor
   bool breaks() const { return steepness > steepnessLimit || depthRatio > depthRatioLimit; }
   //! The design and its checks as lines of text, for the run's log.
   std::string describe() const;

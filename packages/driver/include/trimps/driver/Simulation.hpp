@@ -1,7 +1,7 @@
 //! \file Simulation.hpp
 //! The library's entry point: a case (a Teuchos::ParameterList as read from a file, or its typed
-//! CaseDescription) and a communicator in, a run directory out. The `trimps` program is a thin client of this class, and so can be any
-//! other Trilinos-based code.
+//! CaseDescription) and a communicator in, a run directory out. The `trimps` program is a thin client of this class,
+//! and so can be any other Trilinos-based code.
 #pragma once
 
 #include <iosfwd>
@@ -19,10 +19,10 @@
 namespace trimps {
 
 struct SimulationOptions {
-  std::string outputDirectory;           //!< overrides output/directory when not empty
+  std::string outputDirectory;                 //!< overrides output/directory when not empty
   std::string caseSource = "<ParameterList>";  //!< named in messages and in summary.json
-  std::ostream* progress = nullptr;      //!< progress lines (rank 0 only); nullptr: std::cout
-  bool quiet = false;                    //!< no progress lines at all
+  std::ostream* progress = nullptr;            //!< progress lines (rank 0 only); nullptr: std::cout
+  bool quiet = false;                          //!< no progress lines at all
 };
 
 //! How a run ended. The program maps Completed to exit 0 and everything else to exit 3.
@@ -41,14 +41,14 @@ struct RunStatistics {
   double worstRelativeResidual = 0.0;
   long long isolatedParticleSteps = 0;  //!< sum over steps of particles in isolated clusters
   double maxCourantNumber = 0.0;
-  long long migratedParticles = 0;      //!< owner changes, summed over steps
-  long long rebalances = 0;             //!< repartitions after the initial one
-  double ghostParticlesTotal = 0.0;     //!< ghost copies, summed over steps (for the mean)
+  long long migratedParticles = 0;   //!< owner changes, summed over steps
+  long long rebalances = 0;          //!< repartitions after the initial one
+  double ghostParticlesTotal = 0.0;  //!< ghost copies, summed over steps (for the mean)
   double initialImbalance = 1.0;
-  double maxImbalance = 1.0;            //!< load imbalance after redistribution, worst step
+  double maxImbalance = 1.0;  //!< load imbalance after redistribution, worst step
   double finalImbalance = 1.0;
   RunStatus status = RunStatus::Completed;
-  std::string failure;                  //!< what went wrong, when status != Completed
+  std::string failure;  //!< what went wrong, when status != Completed
 };
 
 class Simulation {
@@ -97,8 +97,8 @@ class Simulation {
   double nextTimeStep() const;
   double probeIntervalAt(double t) const;     //!< the probe interval in force at time t
   double snapshotIntervalAt(double t) const;  //!< the snapshot interval in force at time t
-  double fluidSpeed() const;  //!< collective: the fastest fluid particle
-  void writeSummary() const;  //!< summary.json (RunSummary.cpp)
+  double fluidSpeed() const;                  //!< collective: the fastest fluid particle
+  void writeSummary() const;                  //!< summary.json (RunSummary.cpp)
   void printProgress(const StepReport& report, double wallElapsed, bool force);
 
   Teuchos::RCP<const Comm> comm_;

@@ -23,7 +23,7 @@ struct PhaseTimes {
   double assembly = 0.0;   //!< PPE matrix, right-hand side, isolated clusters
   double preconditionerSetup = 0.0;
   double solve = 0.0;
-  double output = 0.0;     //!< filled in by the driver
+  double output = 0.0;  //!< filled in by the driver
 };
 
 //! What one step did.
@@ -130,7 +130,7 @@ class TimeStepper {
   SymmetricTensorView correction_;             // GC: the corrective matrix
   VectorView displacement_;                    // DS and shifting: this step's moves
   PhaseTimes times_;
-  GlobalIdView bodyIds_;                          // the prescribed body's sorted global ids
+  GlobalIdView bodyIds_;                       // the prescribed body's sorted global ids
   std::function<PaddleState(double)> motion_;  // and its motion
   bool hasBody_ = false;
 };
