@@ -88,12 +88,15 @@ set_tests_properties(headers_self_contained PROPERTIES LABELS build TIMEOUT 1800
 add_test(NAME layer_include_check_rejects_foreign_header
   COMMAND ${CMAKE_COMMAND} -DLAYER=geometry -DFORBIDDEN=Belos
           -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/forbidden_include.cpp
-          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/forbidden_include.stamp -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
+          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/forbidden_include.stamp
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
 set_tests_properties(layer_include_check_rejects_foreign_header PROPERTIES LABELS "build"
-  PASS_REGULAR_EXPRESSION "layer 'geometry' includes headers of a library it does not link:.*forbidden_include.cpp: #include <BelosTypes.hpp>")
+  PASS_REGULAR_EXPRESSION
+  "layer 'geometry' includes headers of a library it does not link:.*forbidden_include.cpp: #include <BelosTypes.hpp>")
 # ... and accept it where the group is linked.
 add_test(NAME layer_include_check_accepts_linked_header
   COMMAND ${CMAKE_COMMAND} -DLAYER=solver -DFORBIDDEN=hdf5
           -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/forbidden_include.cpp
-          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/accepted_include.stamp -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
+          -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/accepted_include.stamp
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
 set_tests_properties(layer_include_check_accepts_linked_header PROPERTIES LABELS "build")
