@@ -28,6 +28,8 @@ endif()
 # header is part of io's public API). Linked by trimps_io alone.
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The case layer reads YAML case files with yaml-cpp (Teuchos' reader rejects UTF-8 and block sequences).
+find_package(yaml-cpp REQUIRED)
 
 if(NOT TARGET trimps_dependencies)
   add_library(trimps_tpl_kokkos INTERFACE)
@@ -54,6 +56,9 @@ if(NOT TARGET trimps_dependencies)
   target_include_directories(trimps_tpl_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS})
   target_link_libraries(trimps_tpl_hdf5 INTERFACE ${HDF5_C_LIBRARIES} MPI::MPI_C)
   target_compile_definitions(trimps_tpl_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
+
+  add_library(trimps_tpl_yaml INTERFACE)
+  target_link_libraries(trimps_tpl_yaml INTERFACE yaml-cpp)
 
   add_library(trimps_dependencies INTERFACE)
   target_link_libraries(trimps_dependencies INTERFACE trimps_tpl_solvers trimps_tpl_hdf5)

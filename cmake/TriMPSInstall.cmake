@@ -3,7 +3,8 @@
 # TriMPS::measurement and TriMPS::driver.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS trimps_tpl_kokkos trimps_tpl_tpetra trimps_tpl_solvers trimps_tpl_hdf5 trimps_dependencies
+install(TARGETS trimps_tpl_kokkos trimps_tpl_tpetra trimps_tpl_solvers trimps_tpl_hdf5 trimps_tpl_yaml
+  trimps_dependencies
   EXPORT TriMPSTargets)
 install(EXPORT TriMPSTargets
   NAMESPACE TriMPS::

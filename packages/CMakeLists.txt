@@ -11,6 +11,7 @@
 set(TRIMPS_GROUP_HEADERS_tpetra "Tpetra" "Zoltan2")
 set(TRIMPS_GROUP_HEADERS_solvers "Belos" "MueLu" "Ifpack2" "Amesos2" "Xpetra")
 set(TRIMPS_GROUP_HEADERS_hdf5 "hdf5" "H5" "png" "nlohmann")
+set(TRIMPS_GROUP_HEADERS_yaml "yaml-cpp")
 
 # trimps_add_layer(<name> SOURCES <files...> DEPENDS <layers...> TPLS <groups...>)
 function(trimps_add_layer name)
@@ -35,7 +36,7 @@ function(trimps_add_layer name)
 
   # The include check: the headers of every group this layer does not name are forbidden here.
   set(forbidden)
-  foreach(group tpetra solvers hdf5)
+  foreach(group tpetra solvers hdf5 yaml)
     set(allowed FALSE)
     if(group IN_LIST ARG_TPLS OR (group STREQUAL "tpetra" AND "solvers" IN_LIST ARG_TPLS))
       set(allowed TRUE)
@@ -101,7 +102,12 @@ trimps_add_layer(geometry
   DEPENDS particles)
 trimps_add_layer(case
   SOURCES case/src/CaseSchema.cpp case/src/CaseDescription.cpp case/src/SensorLayout.cpp case/src/Wavemaker.cpp
-  DEPENDS geometry solver)
+          case/src/YamlCaseReader.cpp
+  DEPENDS geometry solver
+  TPLS yaml)
+# GCC 12 reports -Wdangling-pointer inside yaml-cpp 0.7's node/impl.h when its templates are inlined
+# here (a known false positive of that header); the reader's own code is warning-free.
+set_source_files_properties(case/src/YamlCaseReader.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
 trimps_add_layer(measurement
   SOURCES measurement/src/Probes.cpp measurement/src/Sensors.cpp
   DEPENDS case distribution)

@@ -10,7 +10,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git clang-format
   trilinos-all-dev libptscotch-dev libscotch-dev libhdf5-openmpi-dev
-  openmpi-bin libgtest-dev libpng-dev nlohmann-json3-dev
+  openmpi-bin libgtest-dev libpng-dev nlohmann-json3-dev libyaml-cpp-dev
   python3-matplotlib python3-h5py python3-numpy
 )
 # ParaView (pvpython) is optional: the output test uses it as a real client when present.

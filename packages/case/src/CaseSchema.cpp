@@ -13,6 +13,7 @@
 #include <sstream>
 #include <utility>
 
+#include "YamlCaseReader.hpp"
 #include "trimps/case/CaseError.hpp"
 #include "trimps/solver/PressureSolver.hpp"
 
@@ -905,11 +906,16 @@ Teuchos::ParameterList readCaseFile(const std::string& path) {
   std::ifstream probe(path);
   if (!probe) throw CaseError(path + ": cannot open the case file");
   Teuchos::RCP<Teuchos::ParameterList> file;
-  try {
-    const bool isXml = path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
-    file = isXml ? Teuchos::getParametersFromXmlFile(path) : Teuchos::getParametersFromYamlFile(path);
-  } catch (const std::exception& e) {
-    throw CaseError(path + ": cannot parse the case file: " + e.what());
+  const bool isXml = path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
+  if (isXml) {
+    try {
+      file = Teuchos::getParametersFromXmlFile(path);
+    } catch (const std::exception& e) {
+      throw CaseError(path + ": cannot parse the case file: " + e.what());
+    }
+  } else {
+    // yaml-cpp, not Teuchos' YAML reader: UTF-8 and block sequences, errors with line and key path.
+    file = Teuchos::rcp(new Teuchos::ParameterList(readYamlParameters(path)));
   }
   if (file->name() == caseRootName && !file->isSublist(caseRootName)) return *file;
   if (!file->isSublist(caseRootName)) {

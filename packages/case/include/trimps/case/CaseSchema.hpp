@@ -13,8 +13,10 @@ namespace trimps {
 //! The name of the case's one top-level YAML key.
 constexpr const char* caseRootName = "trimps";
 
-//! Reads a YAML (.yaml/.yml) or XML (.xml) case file into a ParameterList holding the "trimps"
-//! sublist's contents. Throws CaseError naming the file on a missing file or a syntax error.
+//! Reads a YAML (.yaml/.yml, read with yaml-cpp: UTF-8, flow and block sequences) or XML (.xml)
+//! case file into a ParameterList holding the "trimps" sublist's contents. Throws CaseError naming
+//! the file (and for YAML the line and the key path) on a missing file, a syntax error, a duplicate
+//! key or a nested list.
 Teuchos::ParameterList readCaseFile(const std::string& path);
 
 //! Applies one "path/to/key=value" override (path relative to the trimps list, '/' separated).
