@@ -45,8 +45,8 @@ endif()
 find_program(TRIMPS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(TRIMPS_PVPYTHON pvpython)
 
-foreach(dir particles distribution neighbors operator solver io case driver dam_break geometry waves flip_through cli install
-            headers)
+foreach(dir particles distribution neighbors operator solver io case driver dam_break geometry waves flip_through
+            cli install headers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
