@@ -91,7 +91,7 @@ trimps_add_layer(solver
   DEPENDS operator
   TPLS solvers)
 trimps_add_layer(io
-  SOURCES io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
+  SOURCES io/src/ParticleFile.cpp io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
           io/src/PreviewImage.cpp
   DEPENDS particles
   TPLS hdf5)
@@ -112,5 +112,5 @@ trimps_add_layer(measurement
   SOURCES measurement/src/Probes.cpp measurement/src/Sensors.cpp
   DEPENDS case distribution)
 trimps_add_layer(driver
-  SOURCES driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp
+  SOURCES driver/src/TimeStepper.cpp driver/src/Checkpoint.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp
   DEPENDS case measurement solver io)

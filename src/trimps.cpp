@@ -1,12 +1,18 @@
 //! \file trimps.cpp
 //! The `trimps` program: parses the command line, reads and validates the case, runs it.
-//! Exit codes: 0 success, 2 bad input (nothing written), 3 failed run (summary.json says why).
+//! Exit codes: 0 success, 2 bad input (nothing written), 3 failed run (summary.json says why),
+//! 4 interrupted by SIGINT or SIGTERM (a checkpoint written: trimps --restart continues the run).
 #include <Kokkos_Core.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <mpi.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,9 +25,11 @@ namespace {
 constexpr int exitSuccess = 0;
 constexpr int exitUsage = 2;
 constexpr int exitRunFailed = 3;
+constexpr int exitInterrupted = 4;
 
 const char* usage =
     "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview]\n"
+    "       trimps --restart RUN_DIR [--set key=value ...] [--quiet]   continue RUN_DIR's run\n"
     "       trimps --describe-case     print the case-file reference (Markdown)\n"
     "       trimps --help\n"
     "\n"
@@ -32,18 +40,47 @@ const char* usage =
     "(open the .xdmf in ParaView), probes.csv and summary.json.\n"
     "--preview writes only the initial particles (snapshot 0 and preview.png, coloured by kind)\n"
     "and exits: check a case before running it.\n"
-    "Exit codes: 0 success, 2 bad input (nothing written), 3 failed run.\n"
+    "--restart continues the run in RUN_DIR from its newest checkpoint (output/checkpoint interval,\n"
+    "checkpoint wall minutes, or SIGINT/SIGTERM write them), e.g. with --set time/end=2.0.\n"
+    "SIGINT or SIGTERM: the run writes a checkpoint and summary.json, then exits 4; a second\n"
+    "signal ends it at once.\n"
+    "Exit codes: 0 success, 2 bad input (nothing written), 3 failed run, 4 interrupted.\n"
     "In parallel: mpirun -np N trimps CASE.yaml\n";
 
 struct CommandLine {
   std::string casePath;
   std::string outputDirectory;
+  std::string restartDirectory;
   std::vector<std::string> overrides;
   bool quiet = false;
   bool help = false;
   bool describe = false;
   bool preview = false;
 };
+
+// The first SIGINT or SIGTERM asks the run to stop at a checkpoint; a second one ends it at once.
+volatile std::sig_atomic_t stopSignal = 0;
+
+extern "C" void onStopSignal(int signal) {
+  if (stopSignal != 0) _exit(128 + signal);
+  stopSignal = signal;
+}
+
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw trimps::CaseError(path + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 CommandLine parse(int argc, char** argv) {
   CommandLine c;
@@ -59,11 +96,17 @@ CommandLine parse(int argc, char** argv) {
     else if (arg == "--preview") c.preview = true;
     else if (arg == "--output" || arg == "-o") c.outputDirectory = value(arg);
     else if (arg == "--set") c.overrides.push_back(value(arg));
+    else if (arg == "--restart") c.restartDirectory = value(arg);
     else if (arg.rfind("--", 0) == 0) throw trimps::CaseError("unknown option " + arg);
     else if (c.casePath.empty()) c.casePath = arg;
     else throw trimps::CaseError("more than one case file given (" + c.casePath + ", " + arg + ")");
   }
-  if (!c.help && !c.describe && c.casePath.empty()) throw trimps::CaseError("no case file given");
+  if (!c.restartDirectory.empty() && !c.casePath.empty())
+    throw trimps::CaseError("--restart takes the run directory, not a case file (" + c.casePath + ")");
+  if (!c.restartDirectory.empty() && !c.outputDirectory.empty())
+    throw trimps::CaseError("--restart continues the run in its own directory: --output is not allowed");
+  if (!c.help && !c.describe && c.casePath.empty() && c.restartDirectory.empty())
+    throw trimps::CaseError("no case file given");
   return c;
 }
 
@@ -77,18 +120,39 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
       if (root) std::cout << (command.help ? usage : trimps::describeCaseSchema());
       return exitSuccess;
     }
-    Teuchos::ParameterList caseList = trimps::readCaseFile(command.casePath);
-    for (const auto& assignment : command.overrides) {
+    trimps::SimulationOptions options;
+    std::string caseText;
+    std::vector<std::string> overrides;
+    if (!command.restartDirectory.empty()) {
+      // The case as the run was made: its text and overrides from the checkpoint, then the new ones.
+      try {
+        options.restart = std::make_shared<trimps::Checkpoint>(trimps::readNewestCheckpoint(command.restartDirectory));
+      } catch (const std::runtime_error& e) {
+        throw trimps::CaseError(std::string("--restart: ") + e.what());
+      }
+      if (options.restart->caseText.empty()) throw trimps::CaseError("--restart: the checkpoint holds no case text");
+      command.casePath = options.restart->state.caseSource;
+      caseText = options.restart->caseText;
+      overrides = options.restart->state.overrides;
+      options.outputDirectory = command.restartDirectory;
+    } else {
+      caseText = readText(command.casePath);
+      options.outputDirectory = command.outputDirectory;
+    }
+    overrides.insert(overrides.end(), command.overrides.begin(), command.overrides.end());
+    Teuchos::ParameterList caseList = trimps::readCaseText(caseText, command.casePath);
+    for (const auto& assignment : overrides) {
       try {
         trimps::applyOverride(caseList, assignment);
       } catch (const trimps::CaseError& e) {
         throw trimps::CaseError(command.casePath + ": " + e.what());
       }
     }
-    trimps::SimulationOptions options;
     options.caseSource = command.casePath;
-    options.outputDirectory = command.outputDirectory;
     options.quiet = command.quiet;
+    options.caseText = caseText;
+    options.overrides = overrides;
+    options.stopRequested = [] { return stopSignal != 0; };
     simulation = std::make_unique<trimps::Simulation>(caseList, comm, options);
   } catch (const trimps::CaseError& e) {
     if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
@@ -106,13 +170,26 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
     if (root) std::cout << "trimps: preview written: " << std::filesystem::absolute(png).string() << std::endl;
     return exitSuccess;
   }
+  installStopHandlers();
   const trimps::RunStatus status = simulation->run();
   if (root) {
     const auto& s = simulation->statistics();
-    std::cout << "trimps: " << (status == trimps::RunStatus::Completed ? "completed" : "FAILED") << " after " << s.steps
-              << " steps, t = " << s.simulatedTime << " s, " << s.wallSeconds << " s wall, PPE "
+    const char* outcome = status == trimps::RunStatus::Completed     ? "completed"
+                          : status == trimps::RunStatus::Interrupted ? "interrupted"
+                                                                     : "FAILED";
+    std::cout << "trimps: " << outcome << " after " << s.steps << " steps, t = " << s.simulatedTime << " s, "
+              << s.wallSeconds << " s wall, PPE "
               << (s.steps ? static_cast<double>(s.ppeIterationsTotal) / s.steps : 0.0) << " it/step (max "
               << s.ppeIterationsMax << ", failures " << s.ppeFailures << ")" << std::endl;
+  }
+  if (status == trimps::RunStatus::Interrupted) {
+    if (root) {
+      std::cout << "trimps: checkpoint written; continue with: "
+                << (comm->getSize() > 1 ? "mpirun -np " + std::to_string(comm->getSize()) + " " : std::string())
+                << "trimps --restart " << std::filesystem::absolute(simulation->outputDirectory()).string()
+                << std::endl;
+    }
+    return exitInterrupted;
   }
   return status == trimps::RunStatus::Completed ? exitSuccess : exitRunFailed;
 }

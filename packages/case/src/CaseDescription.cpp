@@ -340,6 +340,8 @@ CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::
   d.output.probeInterval = output.get<double>("probe interval");
   d.output.progressInterval = output.get<double>("progress interval");
   d.output.stepLog = output.get<bool>("step log");
+  d.output.checkpointInterval = output.get<double>("checkpoint interval");
+  d.output.checkpointWallMinutes = output.get<double>("checkpoint wall minutes");
 
   d.wavemaker = readWavemaker(c, d.particles, source);
   return d;

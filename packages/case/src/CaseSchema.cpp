@@ -391,6 +391,16 @@ std::vector<SectionSpec> runSections() {
       real("probe interval", "0.0", "simulated time between rows of probes.csv and sensors.csv [s]; 0: every step",
            0.0),
       real("progress interval", "2.0", "wall-clock seconds between progress lines; 0: every step", 0.0),
+      real("checkpoint interval", "0.0",
+           "simulated time between checkpoints [s] (checkpoints/, the last two kept; trimps --restart continues "
+           "from the newest); 0: none by simulated time",
+           0.0),
+      real("checkpoint wall minutes", "30.0",
+           "wall-clock minutes between checkpoints; 0: none by wall clock. Each checkpoint is written at the first "
+           "step, from its due time on, after which the pressure solver builds a new preconditioner (at most "
+           "solver/reuse/rebuild interval steps later), so that a restart repeats the run bit for bit; a run that "
+           "wrote one also writes one at its end",
+           0.0),
       boolean("step log", "true",
               "write steps.csv: one row per step with dt, PPE iterations and residual, surface, "
               "collision and isolated particle counts, migrations, ghosts and load imbalance")};
@@ -903,19 +913,25 @@ void describeSection(std::ostringstream& out, const SectionSpec& section, const 
 }  // namespace
 
 Teuchos::ParameterList readCaseFile(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw CaseError(path + ": cannot open the case file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return readCaseText(text.str(), path);
+}
+
+Teuchos::ParameterList readCaseText(const std::string& text, const std::string& path) {
   Teuchos::RCP<Teuchos::ParameterList> file;
   const bool isXml = path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
   if (isXml) {
     try {
-      file = Teuchos::getParametersFromXmlFile(path);
+      file = Teuchos::getParametersFromXmlString(text);
     } catch (const std::exception& e) {
       throw CaseError(path + ": cannot parse the case file: " + e.what());
     }
   } else {
     // yaml-cpp, not Teuchos' YAML reader: UTF-8 and block sequences, errors with line and key path.
-    file = Teuchos::rcp(new Teuchos::ParameterList(readYamlParameters(path)));
+    file = Teuchos::rcp(new Teuchos::ParameterList(readYamlText(text, path)));
   }
   if (file->name() == caseRootName && !file->isSublist(caseRootName)) return *file;
   if (!file->isSublist(caseRootName)) {

@@ -9,9 +9,11 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "trimps/case/CaseError.hpp"
 
@@ -149,16 +151,22 @@ class Reader {
 }  // namespace
 
 Teuchos::ParameterList readYamlParameters(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return readYamlText(text.str(), path);
+}
+
+Teuchos::ParameterList readYamlText(const std::string& text, const std::string& path) {
   const Reader reader(path);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);  // UTF-8, with or without a byte-order mark
+    root = YAML::Load(text);  // UTF-8, with or without a byte-order mark
   } catch (const YAML::ParserException& e) {
     reader.fail(e.mark, "",
                 "cannot parse the case file at line " + std::to_string(e.mark.line + 1) + ", column " +
                     std::to_string(e.mark.column + 1) + ": " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw CaseError(path + ": cannot open the case file");
   }
   if (!root.IsMap() || root.size() != 1 || !root.begin()->first.IsScalar()) {
     reader.fail(root.Mark(), "", "the file must hold one top-level key (trimps:) with the case below it");

@@ -17,5 +17,7 @@ namespace trimps {
 //! and it reports a duplicate key, a nested or empty list and a syntax error as CaseError
 //! "<path>:<line>: <key path>: <problem>", never with library internals.
 Teuchos::ParameterList readYamlParameters(const std::string& path);
+//! The same for the text of a case file; path names it in messages.
+Teuchos::ParameterList readYamlText(const std::string& text, const std::string& path);
 
 }  // namespace trimps

@@ -125,6 +125,10 @@ Decomposition Decomposition::partition(const ParticleSet& particles, const Parti
   return result;
 }
 
+Decomposition::Decomposition(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
+  if (boxes_.empty()) throw std::invalid_argument("Decomposition: no boxes");
+}
+
 int Decomposition::ownerOf(double x, double y, int likely) const {
   const double point[2] = {x, y};
   if (likely >= 0 && likely < numRanks() && boxes_[likely].contains(point)) return likely;

@@ -97,25 +97,28 @@ std::vector<Record> sendRecords(const Comm& comm, const std::vector<std::pair<in
 
 }  // namespace
 
+void DistributedParticles::checkInitialIds(const ParticleSet& all) const {
+  // Every rank holds the same set, so this check fails on all of them together.
+  const int n = all.size();
+  std::vector<char> seen(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const long long id = all.globalId(i);
+    if (id < 0 || id >= n || seen[id]) {
+      std::ostringstream msg;
+      msg << "DistributedParticles: global ids must be 0.." << n - 1 << ", each once; particle " << i << " has " << id;
+      throw std::invalid_argument(msg.str());
+    }
+    seen[id] = 1;
+  }
+}
+
 DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<const Comm> comm,
                                            const DistributionOptions& options)
     : comm_(comm), options_(options) {
   const int n = all.size();
   globalCount_ = n;
   if (!(options_.haloWidth > 0.0)) throw std::invalid_argument("DistributedParticles: halo width must be positive");
-  {  // every rank holds the same set, so this check fails on all of them together
-    std::vector<char> seen(n, 0);
-    for (int i = 0; i < n; ++i) {
-      const long long id = all.globalId(i);
-      if (id < 0 || id >= n || seen[id]) {
-        std::ostringstream msg;
-        msg << "DistributedParticles: global ids must be 0.." << n - 1 << ", each once; particle " << i << " has "
-            << id;
-        throw std::invalid_argument(msg.str());
-      }
-      seen[id] = 1;
-    }
-  }
+  checkInitialIds(all);
   // Start from an even block of ids per rank, then partition that by coordinates.
   const int ranks = comm_->getSize(), rank = comm_->getRank();
   const long long first = static_cast<long long>(n) * rank / ranks;
@@ -130,6 +133,35 @@ DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<
   RedistributionReport report;
   decomposition_ = Decomposition::partition(particles_, options_.weights, *comm_);
   migrate(report);
+  buildGhosts(report);
+}
+
+DistributedParticles::DistributedParticles(const ParticleSet& all, const std::vector<int>& owner,
+                                           Decomposition decomposition, Teuchos::RCP<const Comm> comm,
+                                           const DistributionOptions& options)
+    : comm_(comm), options_(options), decomposition_(std::move(decomposition)) {
+  const int n = all.size(), ranks = comm_->getSize(), rank = comm_->getRank();
+  globalCount_ = n;
+  if (!(options_.haloWidth > 0.0)) throw std::invalid_argument("DistributedParticles: halo width must be positive");
+  if (decomposition_.numRanks() != ranks || static_cast<int>(owner.size()) != n) {
+    throw std::invalid_argument("DistributedParticles: a saved distribution of " +
+                                std::to_string(decomposition_.numRanks()) + " ranks and " +
+                                std::to_string(owner.size()) + " owners cannot be restored on " +
+                                std::to_string(ranks) + " ranks for " + std::to_string(n) + " particles");
+  }
+  checkInitialIds(all);
+  std::vector<int> mine;
+  for (int i = 0; i < n; ++i) {
+    if (owner[i] < 0 || owner[i] >= ranks) {
+      throw std::invalid_argument("DistributedParticles: particle " + std::to_string(all.globalId(i)) + " has owner " +
+                                  std::to_string(owner[i]));
+    }
+    if (owner[i] == rank) mine.push_back(i);
+  }
+  std::sort(mine.begin(), mine.end(), [&](int a, int b) { return all.globalId(a) < all.globalId(b); });
+  particles_ = ParticleSet(static_cast<int>(mine.size()));
+  for (size_t k = 0; k < mine.size(); ++k) store(recordOf(all, mine[k], rank), particles_, static_cast<int>(k));
+  RedistributionReport report;
   buildGhosts(report);
 }
 
@@ -215,35 +247,46 @@ void DistributedParticles::buildGhosts(RedistributionReport& report) {
   halo_ = Halo(comm_, ownedIds, ghostIds, ghostOwners);
 }
 
+void DistributedParticles::addCommunicationVolume(const CommunicationVolume& volume) {
+  volume_.migration += volume.migration;
+  volume_.ghostBuild += volume.ghostBuild;
+  volume_.haloRefresh += volume.haloRefresh;
+}
+
 CommunicationVolume DistributedParticles::communicationVolume() const {
   CommunicationVolume v = volume_;
   v.haloRefresh += halo_.bytesSent();
   return v;
 }
 
-HostParticles DistributedParticles::ownedInGlobalIdOrder() const {
+HostParticles DistributedParticles::ownedInGlobalIdOrder(std::vector<int>* owners) const {
   using MultiVector = Tpetra::MultiVector<double>;
   const auto blocks = Teuchos::rcp(new Tpetra::Map<>(static_cast<Tpetra::global_size_t>(globalCount_), 0, comm_));
   const auto& owned = halo_.ownedMap();
-  MultiVector source(owned, 9, false), target(blocks, 9, false);
+  // Every field of a record, its sender (the owner) included only when asked for.
+  const int columns = owners ? static_cast<int>(valuesPerRecord) : static_cast<int>(valuesPerRecord) - 1;
+  const int rank = comm_->getRank();
+  MultiVector source(owned, columns, false), target(blocks, columns, false);
   {
     auto s = source.getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (int i = 0; i < particles_.numOwned; ++i) {
       double values[valuesPerRecord];
-      pack(recordOf(particles_, i, 0), values);
-      for (int c = 0; c < 9; ++c) s(i, c) = values[c];
+      pack(recordOf(particles_, i, rank), values);
+      for (int c = 0; c < columns; ++c) s(i, c) = values[c];
     }
   }
   Tpetra::Export<> exporter(owned, blocks);
   target.doExport(source, exporter, Tpetra::INSERT);
   const int n = static_cast<int>(blocks->getNodeNumElements());
   ParticleSet block(n);
+  if (owners) owners->assign(n, 0);
   auto t = target.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (int i = 0; i < n; ++i) {
-    double values[valuesPerRecord];
-    for (int c = 0; c < 9; ++c) values[c] = t(i, c);
-    values[9] = 0.0;
-    store(unpack(values), block, i);
+    double values[valuesPerRecord] = {};
+    for (int c = 0; c < columns; ++c) values[c] = t(i, c);
+    const Record record = unpack(values);
+    store(record, block, i);
+    if (owners) (*owners)[i] = record.sender;
   }
   return copyToHost(block);
 }

@@ -1,6 +1,7 @@
 //! \file RunSummary.cpp
 //! summary.json: the machine-readable record of a run (what ran, how it went, where the sensors sat).
 #include <algorithm>
+#include <filesystem>
 
 #include "trimps/distribution/Collective.hpp"
 #include "trimps/driver/Simulation.hpp"
@@ -14,6 +15,7 @@ const char* statusName(RunStatus s) {
   switch (s) {
     case RunStatus::Completed: return "completed";
     case RunStatus::SolverFailed: return "solver failed";
+    case RunStatus::Interrupted: return "interrupted";
     default: return "blew up";
   }
 }
@@ -130,6 +132,22 @@ Json wavemakerSummary(const WavemakerSettings& w) {
 
 }  // namespace
 
+Json Simulation::checkpointSummary() const {
+  Json restarts = Json::array();
+  for (const RestartRecord& r : restarts_)
+    restarts.push_back(Json{{"step", r.step}, {"time", r.time}, {"ranks", r.ranks}});
+  Json checkpoints{
+      {"written", schedule_.checkpointsWritten},
+      {"newest", lastCheckpoint_.empty() ? Json() : Json(std::filesystem::absolute(lastCheckpoint_).string())},
+      {"restarts", restarts}};
+  if (statistics_.status == RunStatus::Interrupted) {
+    const std::string launcher = comm_->getSize() > 1 ? "mpirun -np " + std::to_string(comm_->getSize()) + " " : "";
+    checkpoints["restart command"] =
+        launcher + "trimps --restart " + std::filesystem::absolute(outputDirectory_).string();
+  }
+  return checkpoints;
+}
+
 void Simulation::writeSummary() const {
   // Collective first: the largest communication volume of any rank.
   const CommunicationVolume volume = distributed_->communicationVolume();
@@ -181,7 +199,8 @@ void Simulation::writeSummary() const {
                      {"options", optionsSummary(case_.parameters, case_.method, case_.time)},
                      {"probes", probesSummary(case_.probes)},
                      {"sensors", sensorsSummary(sensors_)},
-                     {"wavemaker", wavemakerSummary(case_.wavemaker)}};
+                     {"wavemaker", wavemakerSummary(case_.wavemaker)},
+                     {"checkpoints", checkpointSummary()}};
   writeJsonFile(outputDirectory_ + "/summary.json", summary);
 }
 

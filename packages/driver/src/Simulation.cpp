@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include "trimps/case/CaseError.hpp"
 #include "trimps/distribution/Collective.hpp"
 #include "trimps/io/PreviewImage.hpp"
 #include "trimps/io/ProbeWriter.hpp"
@@ -55,23 +58,38 @@ double nextOutputTime(double time, double interval, double dt) {
 struct RunFiles {
   std::unique_ptr<ProbeWriter> probes, sensors, steps;
 
-  void open(const std::string& directory, const std::vector<Probe>& probeList, const Sensors& sensorList,
-            bool logSteps) {
+  //! resume: the files' lengths at a checkpoint (a restarted run), nullptr: new files.
+  void open(const std::string& directory, const std::vector<Probe>& probeList, const Sensors& sensorList, bool logSteps,
+            const std::map<std::string, std::uint64_t>* resume) {
     std::filesystem::create_directories(directory);
+    auto writer = [&](const std::string& name, const std::vector<std::string>& columns, int flushEvery) {
+      const std::string path = directory + "/" + name;
+      if (!resume) return std::make_unique<ProbeWriter>(path, columns, flushEvery);
+      const auto length = resume->find(name);
+      if (length == resume->end()) throw std::runtime_error("the checkpoint has no length for " + path);
+      return std::make_unique<ProbeWriter>(path, columns, flushEvery, length->second);
+    };
     std::vector<std::string> names;
     for (const auto& p : probeList) names.push_back(p.name);
-    probes = std::make_unique<ProbeWriter>(directory + "/probes.csv", names);
-    if (!sensorList.empty())
-      sensors = std::make_unique<ProbeWriter>(directory + "/sensors.csv", sensorList.columnNames());
+    probes = writer("probes.csv", names, 1);
+    if (!sensorList.empty()) sensors = writer("sensors.csv", sensorList.columnNames(), 1);
     if (logSteps) {
-      steps = std::make_unique<ProbeWriter>(
-          directory + "/steps.csv",
-          std::vector<std::string>{"step", "dt", "ppe iterations", "ppe relative residual", "surface particles",
-                                   "collisions", "isolated particles", "migrated particles", "ghost particles",
-                                   "load imbalance", "rebalanced", "shifted particles", "largest shift",
-                                   "kinetic energy", "potential energy"},
-          100);
+      steps = writer("steps.csv",
+                     std::vector<std::string>{
+                         "step", "dt", "ppe iterations", "ppe relative residual", "surface particles", "collisions",
+                         "isolated particles", "migrated particles", "ghost particles", "load imbalance", "rebalanced",
+                         "shifted particles", "largest shift", "kinetic energy", "potential energy"},
+                     100);
     }
+  }
+
+  //! Each open file's name and length (rank 0's files; elsewhere empty).
+  std::map<std::string, std::uint64_t> lengths() const {
+    std::map<std::string, std::uint64_t> bytes;
+    if (probes) bytes["probes.csv"] = probes->size();
+    if (sensors) bytes["sensors.csv"] = sensors->size();
+    if (steps) bytes["steps.csv"] = steps->size();
+    return bytes;
   }
 
   // The step's row, and the probe and sensor rows when probeRow.
@@ -97,6 +115,19 @@ struct RunFiles {
   }
 };
 
+//! The particles of a checkpoint as a particle set (all owned).
+ParticleSet particleSetOf(const HostParticles& host) {
+  ParticleSet p(host.size());
+  Kokkos::deep_copy(p.position, host.position);
+  Kokkos::deep_copy(p.velocity, host.velocity);
+  Kokkos::deep_copy(p.pressure, host.pressure);
+  Kokkos::deep_copy(p.numberDensity, host.numberDensity);
+  Kokkos::deep_copy(p.kind, host.kind);
+  Kokkos::deep_copy(p.freeSurface, host.freeSurface);
+  Kokkos::deep_copy(p.globalId, host.globalId);
+  return p;
+}
+
 }  // namespace
 
 Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options)
@@ -105,11 +136,24 @@ Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<cons
 Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options)
     : comm_(std::move(comm)), options_(std::move(options)), case_(std::move(description)) {
   {
-    // Every rank holds the whole generated case, then keeps its share; the generated set is freed here.
-    const ParticleSet all = makeParticleSet(case_.particles);
+    // Every rank holds the whole case (generated, or a checkpoint's), then keeps its share; the
+    // generated set is freed here.
+    const Checkpoint* restart = options_.restart.get();
+    if (restart && static_cast<std::size_t>(restart->particles.size()) != case_.particles.size()) {
+      throw CaseError(restart->path + ": the checkpoint holds " + std::to_string(restart->particles.size()) +
+                      " particles, the case generates " + std::to_string(case_.particles.size()) +
+                      ": its geometry or spacing was changed");
+    }
+    const ParticleSet all = restart ? particleSetOf(restart->particles) : makeParticleSet(case_.particles);
     std::vector<SeedParticle>().swap(case_.particles);
     counts_ = countKinds(all);
-    distributed_ = std::make_unique<DistributedParticles>(all, comm_, case_.distribution);
+    if (restart && restart->state.ranks == comm_->getSize()) {
+      // The same ranks own the same particles in the same boxes: the run goes on bit for bit.
+      distributed_ = std::make_unique<DistributedParticles>(all, restart->owner, Decomposition(restart->state.boxes),
+                                                            comm_, case_.distribution);
+    } else {
+      distributed_ = std::make_unique<DistributedParticles>(all, comm_, case_.distribution);
+    }
     statistics_.initialImbalance = statistics_.maxImbalance = statistics_.finalImbalance =
         loadImbalance(distributed_->particles(), case_.distribution.weights, *comm_);
   }
@@ -122,6 +166,44 @@ Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> com
   stepOptions.warmStart = case_.solver.warmStart;
   stepper_ = std::make_unique<TimeStepper>(*distributed_, case_.parameters, case_.method, stepOptions, *solver_);
   if (case_.wavemaker.enabled) stepper_->setPrescribedBody({case_.wavemaker.paddleIds, case_.wavemaker.motionAt});
+  if (options_.restart) restoreRunState(options_.restart->state);
+}
+
+void Simulation::restoreRunState(const RunState& state) {
+  time_ = state.time;
+  statistics_ = state.statistics;
+  stepper_->phaseTimes() = state.phaseTimes;
+  schedule_ = state.schedule;
+  restarts_ = state.restarts;
+  restarts_.push_back(RestartRecord{state.statistics.steps, state.time, comm_->getSize()});
+  const int rank = comm_->getRank();
+  if (state.ranks == comm_->getSize()) {
+    distributed_->addCommunicationVolume(state.volumes.at(rank));
+  } else if (rank == 0) {
+    // On another rank count no rank continues one of the earlier ones: rank 0 carries the largest.
+    CommunicationVolume largest;
+    for (const auto& v : state.volumes) {
+      largest.migration = std::max(largest.migration, v.migration);
+      largest.ghostBuild = std::max(largest.ghostBuild, v.ghostBuild);
+      largest.haloRefresh = std::max(largest.haloRefresh, v.haloRefresh);
+    }
+    distributed_->addCommunicationVolume(largest);
+  }
+}
+
+RunState Simulation::runState(const SnapshotSeries& snapshots,
+                              const std::map<std::string, std::uint64_t>& csvBytes) const {
+  RunState state;
+  state.time = time_;
+  state.statistics = statistics_;
+  state.phaseTimes = stepper_->phaseTimes();
+  state.schedule = schedule_;
+  state.snapshots = snapshots;
+  state.csvBytes = csvBytes;
+  state.caseSource = case_.source;
+  state.overrides = options_.overrides;
+  state.restarts = restarts_;
+  return state;
 }
 
 Simulation::~Simulation() = default;
@@ -232,8 +314,9 @@ void Simulation::printProgress(const StepReport& report, double wallElapsed, boo
 RunStatus Simulation::run() {
   const bool writer = comm_->getRank() == 0;
   const double end = case_.time.end;
-  const double firstSnapshotInterval = case_.output.snapshotInterval;
-  const double firstProbeInterval = case_.output.probeInterval;
+  const OutputSettings& output = case_.output;
+  const Checkpoint* restart = options_.restart.get();
+  const double wallBefore = statistics_.wallSeconds;  // a restarted run's earlier part
   const auto wallStart = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
 
@@ -244,51 +327,99 @@ RunStatus Simulation::run() {
     snapshots->write(distributed_->ownedInGlobalIdOrder(), time_);
     stepper_->phaseTimes().output += wall() - t0;
   };
+  double lastCheckpointWall = 0.0;
+  auto writeCheckpointNow = [&] {
+    const double t0 = wall();
+    // The CSV files hold every row up to here, so that a restart can cut them back to this length.
+    agreeOnFailure(*comm_, [&] { files.flush(); });
+    ++schedule_.checkpointsWritten;
+    statistics_.wallSeconds = wallBefore + wall();
+    lastCheckpoint_ = writeCheckpoint(outputDirectory_, *distributed_, runState(snapshots->series(), files.lengths()),
+                                      options_.caseText, comm_);
+    lastCheckpointWall = wall();
+    stepper_->phaseTimes().output += lastCheckpointWall - t0;
+  };
   // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
   agreeOnFailure(*comm_, [&] {
-    if (writer) files.open(outputDirectory_, case_.probes, sensors_, case_.output.stepLog);
+    if (writer)
+      files.open(outputDirectory_, case_.probes, sensors_, output.stepLog,
+                 restart ? &restart->state.csvBytes : nullptr);
   });
-  snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
-  stepper_->updateNumberDensity();
-  if (writer && !options_.quiet && !case_.wavemaker.description.empty()) {
-    std::ostream& out = options_.progress ? *options_.progress : std::cout;
-    out << case_.wavemaker.description << std::endl;
+  std::ostream& log = options_.progress ? *options_.progress : std::cout;
+  if (restart) {
+    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_, restart->state.snapshots);
+    if (writer && !options_.quiet) {
+      log << "trimps: restarted from " << restart->path << " at step " << statistics_.steps << ", t = " << time_ << " s"
+          << std::endl;
+    }
+  } else {
+    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
+    stepper_->updateNumberDensity();
+    if (writer && !options_.quiet && !case_.wavemaker.description.empty())
+      log << case_.wavemaker.description << std::endl;
+    writeSnapshot();
+    schedule_.nextSnapshot = output.snapshotInterval > 0.0 ? output.snapshotInterval : end;
+    schedule_.nextProbe = output.probeInterval;
+    schedule_.nextCheckpoint =
+        output.checkpointInterval > 0.0 ? output.checkpointInterval : std::numeric_limits<double>::infinity();
   }
-  writeSnapshot();
 
-  double nextSnapshot = firstSnapshotInterval > 0.0 ? firstSnapshotInterval : end;
-  double nextProbe = firstProbeInterval;
-  bool fineWindowEntered = false;
+  bool checkpointDue = false, stopping = false;
   StepReport report;
   try {
     while (time_ < end * (1.0 - 1.0e-12)) {
       report = step();
       const double t0 = wall();
-      if (!fineWindowEntered &&
+      if (!schedule_.fineWindowEntered &&
           case_.time.fineWindow.contains(time_)) {  // the window's rows and snapshots start at its start
-        fineWindowEntered = true;
-        nextProbe = std::min(nextProbe, time_);
-        if (case_.time.fineWindow.snapshotInterval > 0.0) nextSnapshot = std::min(nextSnapshot, time_);
+        schedule_.fineWindowEntered = true;
+        schedule_.nextProbe = std::min(schedule_.nextProbe, time_);
+        if (case_.time.fineWindow.snapshotInterval > 0.0)
+          schedule_.nextSnapshot = std::min(schedule_.nextSnapshot, time_);
       }
       const double probeInterval = probeIntervalAt(time_), snapshotInterval = snapshotIntervalAt(time_);
-      const bool probeRow = reached(time_, nextProbe, report.dt);
+      const bool probeRow = reached(time_, schedule_.nextProbe, report.dt);
       std::vector<double> probeValues, sensorValues;
       if (probeRow) {
         probeValues = probePressures();
         if (!sensors_.empty()) sensorValues = this->sensorValues();
-        nextProbe = nextOutputTime(time_, probeInterval, report.dt);
+        schedule_.nextProbe = nextOutputTime(time_, probeInterval, report.dt);
       }
       // Rank 0 writes the rows (the report holds global figures); a write error stops every rank.
       agreeOnFailure(*comm_,
                      [&] { files.record(time_, statistics_.steps, report, probeRow, probeValues, sensorValues); });
       stepper_->phaseTimes().output += wall() - t0;
       const bool last = !(time_ < end * (1.0 - 1.0e-12));
-      if (reached(time_, nextSnapshot, report.dt) || last) {
+      if (reached(time_, schedule_.nextSnapshot, report.dt) || last) {
         writeSnapshot();
-        nextSnapshot = snapshotInterval > 0.0 ? nextOutputTime(time_, snapshotInterval, report.dt) : end;
+        schedule_.nextSnapshot = snapshotInterval > 0.0 ? nextOutputTime(time_, snapshotInterval, report.dt) : end;
       }
       printProgress(report, wall(), statistics_.steps == 1 || last);
+      if (last) break;
+
+      // Checkpoints: due by simulated time, by wall clock (rank 0's clock decides) or on a stop
+      // request; written once the next solve builds a new preconditioner, where a restarted run's
+      // fresh solver does exactly what this one does.
+      if (reached(time_, schedule_.nextCheckpoint, report.dt)) {
+        checkpointDue = true;
+        schedule_.nextCheckpoint = nextOutputTime(time_, output.checkpointInterval, report.dt);
+      }
+      const bool wallDue =
+          output.checkpointWallMinutes > 0.0 && wall() - lastCheckpointWall >= 60.0 * output.checkpointWallMinutes;
+      checkpointDue = anyRank(*comm_, writer && wallDue) || checkpointDue;
+      const bool stopRequested = static_cast<bool>(options_.stopRequested) && options_.stopRequested();
+      stopping = anyRank(*comm_, stopRequested) || stopping;
+      if ((checkpointDue || stopping) && solver_->nextSolveBuildsPreconditioner()) {
+        writeCheckpointNow();
+        checkpointDue = false;
+        if (stopping) {
+          statistics_.status = RunStatus::Interrupted;
+          break;
+        }
+      }
     }
+    // A run that has checkpoints ends with one, so that --restart with a later end time extends it.
+    if (statistics_.status == RunStatus::Completed && schedule_.checkpointsWritten > 0) writeCheckpointNow();
   } catch (const std::exception& e) {
     if (statistics_.status == RunStatus::Completed) statistics_.status = RunStatus::BlewUp;
     if (statistics_.failure.empty() || statistics_.status == RunStatus::BlewUp) statistics_.failure = e.what();
@@ -300,7 +431,7 @@ RunStatus Simulation::run() {
       if (writer) std::cerr << "trimps: could not write the final snapshot: " << snapshotError.what() << "\n";
     }
   }
-  statistics_.wallSeconds = wall();
+  statistics_.wallSeconds = wallBefore + wall();
   try {
     agreeOnFailure(*comm_, [&] { files.flush(); });
   } catch (const std::exception& e) {

@@ -5,7 +5,9 @@
 #include "RoundTripNumber.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace trimps {
 
@@ -31,6 +33,17 @@ void checkColumnNames(const std::string& path, const std::vector<std::string>& n
   }
 }
 
+//! The header line of the file, its newline included.
+std::string headerLine(const std::vector<std::string>& columnNames) {
+  std::string header = "time";
+  for (const std::string& name : columnNames) header.append(",").append(name);
+  header.push_back('\n');
+  return header;
+}
+
+// Rows reach the file at least this often, whatever flushEvery says.
+constexpr std::chrono::seconds flushPeriod{2};
+
 }  // namespace
 
 ProbeWriter::ProbeWriter(const std::string& path, const std::vector<std::string>& columnNames, int flushEvery)
@@ -39,11 +52,38 @@ ProbeWriter::ProbeWriter(const std::string& path, const std::vector<std::string>
   checkColumnNames(path, columnNames);
   stream_.open(path, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!stream_.is_open()) throwProbeError(path, "cannot open the file for writing");
-  std::string header = "time";
-  for (const std::string& name : columnNames) header.append(",").append(name);
-  header.push_back('\n');
+  const std::string header = headerLine(columnNames);
   stream_ << header;
+  size_ = header.size();
   flush();
+}
+
+ProbeWriter::ProbeWriter(const std::string& path, const std::vector<std::string>& columnNames, int flushEvery,
+                         std::uint64_t resumeAt)
+    : path_(path), columnCount_(static_cast<int>(columnNames.size())), flushEvery_(flushEvery) {
+  if (flushEvery < 1) throwProbeError(path, "flushEvery must be at least 1, got " + std::to_string(flushEvery));
+  checkColumnNames(path, columnNames);
+  const std::string header = headerLine(columnNames);
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throwProbeError(path, "cannot open the file to continue it");
+    std::string start(header.size(), '\0');
+    in.read(start.data(), static_cast<std::streamsize>(start.size()));
+    if (!in || start != header) throwProbeError(path, "the file does not start with the header '" + header + "'");
+  }
+  std::error_code error;
+  const std::uintmax_t existing = std::filesystem::file_size(path, error);
+  if (error || existing < resumeAt || resumeAt < header.size()) {
+    throwProbeError(path, "the file holds " + std::to_string(error ? 0 : existing) + " bytes, cannot continue at " +
+                              std::to_string(resumeAt));
+  }
+  std::filesystem::resize_file(path, resumeAt, error);
+  if (error)
+    throwProbeError(path, "cannot cut the file back to " + std::to_string(resumeAt) + " bytes: " + error.message());
+  stream_.open(path, std::ios::out | std::ios::app | std::ios::binary);
+  if (!stream_.is_open()) throwProbeError(path, "cannot open the file for writing");
+  size_ = resumeAt;
+  lastFlush_ = std::chrono::steady_clock::now();
 }
 
 ProbeWriter::~ProbeWriter() {
@@ -65,14 +105,18 @@ void ProbeWriter::record(double time, const std::vector<double>& values) {
   row.push_back('\n');
   stream_ << row;
   if (!stream_) throwProbeError(path_, "write failed");
-  if (++rowsSinceFlush_ >= flushEvery_) flush();
+  size_ += row.size();
+  if (++rowsSinceFlush_ >= flushEvery_ || std::chrono::steady_clock::now() - lastFlush_ >= flushPeriod) flush();
 }
 
 void ProbeWriter::flush() {
   stream_.flush();
   if (!stream_) throwProbeError(path_, "write failed");
   rowsSinceFlush_ = 0;
+  lastFlush_ = std::chrono::steady_clock::now();
 }
+
+std::uint64_t ProbeWriter::size() const { return size_; }
 
 int ProbeWriter::columnCount() const { return columnCount_; }
 

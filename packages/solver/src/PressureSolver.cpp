@@ -205,6 +205,11 @@ PressureSolver::PressureSolver(const Teuchos::ParameterList& belos, const Teucho
 
 PressureSolver::~PressureSolver() = default;
 
+bool PressureSolver::nextSolveBuildsPreconditioner() const {
+  const auto& kept = *persistent_;
+  return kept.preconditioner.is_null() || kept.rebuildNext || kept.solvesSinceSetup >= reuse_.rebuildInterval;
+}
+
 double PressureSolver::tolerance() const { return belos_.get<double>("Convergence Tolerance"); }
 
 void PressureSolver::buildPreconditioner(const Teuchos::RCP<const CrsMatrix>& matrix,

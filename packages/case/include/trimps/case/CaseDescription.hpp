@@ -52,6 +52,8 @@ struct SolverSettings {
 struct OutputSettings {
   std::string directory;
   double snapshotInterval = 0.0, probeInterval = 0.0, progressInterval = 0.0;
+  double checkpointInterval = 0.0;     //!< simulated seconds between checkpoints; 0: none by simulated time
+  double checkpointWallMinutes = 0.0;  //!< wall-clock minutes between checkpoints; 0: none by wall clock
   bool stepLog = false;
 };
 

@@ -18,6 +18,9 @@ constexpr const char* caseRootName = "trimps";
 //! the file (and for YAML the line and the key path) on a missing file, a syntax error, a duplicate
 //! key or a nested list.
 Teuchos::ParameterList readCaseFile(const std::string& path);
+//! The same for the text of a case file (a checkpoint keeps the one its run was made from); path
+//! names it in messages and, by its extension, says whether it is XML.
+Teuchos::ParameterList readCaseText(const std::string& text, const std::string& path);
 
 //! Applies one "path/to/key=value" override (path relative to the trimps list, '/' separated).
 //! The value is converted to the type the schema declares for that key (a free-form solver key

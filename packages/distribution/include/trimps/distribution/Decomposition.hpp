@@ -36,6 +36,8 @@ class Decomposition {
  public:
   //! One rank: the whole plane.
   Decomposition();
+  //! The given boxes, box r belonging to rank r (a decomposition restored from a checkpoint).
+  explicit Decomposition(std::vector<Box> boxes);
 
   //! Collective: partitions the owned particles of every rank into comm.getSize() boxes of about
   //! equal total weight (Zoltan2 multi-jagged, boxes kept). Deterministic for a given input and

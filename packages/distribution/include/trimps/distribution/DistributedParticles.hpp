@@ -44,6 +44,14 @@ class DistributedParticles {
   //! Collective. all: every particle of the case, the same on every rank, with global ids 0..N-1.
   //! Each rank keeps an even block of ids, the ranks partition them, migrate and build ghosts.
   DistributedParticles(const ParticleSet& all, Teuchos::RCP<const Comm> comm, const DistributionOptions& options);
+  //! Collective: restores a distribution saved on as many ranks (a checkpoint): all as above, owner
+  //! the rank that owned each particle of all, decomposition the boxes then in force. Each rank keeps
+  //! its particles, sorted by global id as redistribute() leaves them, and builds its ghosts; no
+  //! particle moves, so the next redistribute() does what it would have done in the saved run.
+  //! Throws std::invalid_argument on every rank if the decomposition's rank count or an owner does
+  //! not fit comm.
+  DistributedParticles(const ParticleSet& all, const std::vector<int>& owner, Decomposition decomposition,
+                       Teuchos::RCP<const Comm> comm, const DistributionOptions& options);
 
   //! Collective: repartitions when the imbalance exceeds the threshold, migrates particles that
   //! left their rank's box, rebuilds ghosts and halo. Invalidates earlier ghost indices.
@@ -57,16 +65,21 @@ class DistributedParticles {
   Teuchos::RCP<const Comm> comm() const { return comm_; }
   long long globalCount() const { return globalCount_; }
   CommunicationVolume communicationVolume() const;
+  //! Counts volume as already sent by this rank (a restarted run's share of the run before it).
+  void addCommunicationVolume(const CommunicationVolume& volume);
 
   //! Collective: this rank's share of the particles in global-id order, as contiguous blocks of
   //! ids (rank 0 the lowest), for output whose layout must not depend on the rank count.
-  HostParticles ownedInGlobalIdOrder() const;
+  //! With owners given, (*owners)[k] is the rank that owns row k of the block.
+  HostParticles ownedInGlobalIdOrder(std::vector<int>* owners = nullptr) const;
 
   //! Collective: throws std::runtime_error on every rank unless the owned particles hold every
   //! global id 0..N-1 exactly once (no particle lost or duplicated).
   void checkGlobalIds() const;
 
  private:
+  //! Checks that all's global ids are 0..N-1, each once (the same on every rank).
+  void checkInitialIds(const ParticleSet& all) const;
   void migrate(RedistributionReport& report);
   void buildGhosts(RedistributionReport& report);
 

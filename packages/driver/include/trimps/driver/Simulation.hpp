@@ -4,6 +4,7 @@
 //! and so can be any other Trilinos-based code.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -12,7 +13,10 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include "trimps/case/CaseDescription.hpp"
+#include "trimps/driver/Checkpoint.hpp"
+#include "trimps/driver/RunStatistics.hpp"
 #include "trimps/driver/TimeStepper.hpp"
+#include "trimps/io/SummaryWriter.hpp"
 #include "trimps/measurement/Probes.hpp"
 #include "trimps/measurement/Sensors.hpp"
 
@@ -23,32 +27,19 @@ struct SimulationOptions {
   std::string caseSource = "<ParameterList>";  //!< named in messages and in summary.json
   std::ostream* progress = nullptr;            //!< progress lines (rank 0 only); nullptr: std::cout
   bool quiet = false;                          //!< no progress lines at all
-};
-
-//! How a run ended. The program maps Completed to exit 0 and everything else to exit 3.
-enum class RunStatus { Completed, SolverFailed, BlewUp };
-
-//! Totals of a run, as written to summary.json.
-struct RunStatistics {
-  long long steps = 0;
-  double simulatedTime = 0.0;
-  double wallSeconds = 0.0;
-  long long ppeIterationsTotal = 0;
-  int ppeIterationsMax = 0;
-  long long preconditionerSetups = 0;  //!< MueLu hierarchies built
-  long long ppeNonzerosTotal = 0;      //!< global PPE matrix entries, summed over steps (for the mean)
-  long long ppeFailures = 0;
-  double worstRelativeResidual = 0.0;
-  long long isolatedParticleSteps = 0;  //!< sum over steps of particles in isolated clusters
-  double maxCourantNumber = 0.0;
-  long long migratedParticles = 0;   //!< owner changes, summed over steps
-  long long rebalances = 0;          //!< repartitions after the initial one
-  double ghostParticlesTotal = 0.0;  //!< ghost copies, summed over steps (for the mean)
-  double initialImbalance = 1.0;
-  double maxImbalance = 1.0;  //!< load imbalance after redistribution, worst step
-  double finalImbalance = 1.0;
-  RunStatus status = RunStatus::Completed;
-  std::string failure;  //!< what went wrong, when status != Completed
+  //! Polled after every step on every rank (may be empty): when it returns true on any rank, the run
+  //! writes a checkpoint (at the first step from then on after which the pressure solver builds a
+  //! new preconditioner) and ends with RunStatus::Interrupted. The program sets it from SIGINT and
+  //! SIGTERM.
+  std::function<bool()> stopRequested;
+  //! The case file's text and the --set overrides applied to it, kept in every checkpoint so that
+  //! a restart rebuilds the same case. Without a text checkpoints are written but cannot restart.
+  std::string caseText;
+  std::vector<std::string> overrides;
+  //! Continue the run of this checkpoint (readNewestCheckpoint of the output directory) instead of
+  //! starting at t = 0: its particles, time, totals and output schedule replace the case's initial
+  //! ones; the CSV files, snapshots and index in the output directory continue where it was written.
+  std::shared_ptr<const Checkpoint> restart;
 };
 
 class Simulation {
@@ -61,8 +52,8 @@ class Simulation {
   Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options = {});
   ~Simulation();
 
-  //! Runs to the end time, writing snapshots, probes and summary.json (always, also after a
-  //! failure). Returns how the run ended.
+  //! Runs to the end time, writing snapshots, probes, checkpoints and summary.json (always, also
+  //! after a failure). Returns how the run ended.
   RunStatus run();
 
   //! Collective: writes the initial particles — snapshot 0 with its XDMF index, and preview.png,
@@ -99,7 +90,12 @@ class Simulation {
   double snapshotIntervalAt(double t) const;  //!< the snapshot interval in force at time t
   double fluidSpeed() const;                  //!< collective: the fastest fluid particle
   void writeSummary() const;                  //!< summary.json (RunSummary.cpp)
+  Json checkpointSummary() const;             //!< its "checkpoints" section
   void printProgress(const StepReport& report, double wallElapsed, bool force);
+  //! Collective: the run's state now, for a checkpoint (files: the CSV writers).
+  RunState runState(const SnapshotSeries& snapshots, const std::map<std::string, std::uint64_t>& csvBytes) const;
+  //! Sets the time, totals and output schedule from the restart checkpoint.
+  void restoreRunState(const RunState& state);
 
   Teuchos::RCP<const Comm> comm_;
   SimulationOptions options_;
@@ -112,6 +108,9 @@ class Simulation {
   std::string outputDirectory_;
   double time_ = 0.0;  //!< the simulated time: its one owner (the stepper is told it each step)
   RunStatistics statistics_;
+  OutputSchedule schedule_;
+  std::vector<RestartRecord> restarts_;  //!< earlier starts from checkpoints, this one included
+  std::string lastCheckpoint_;           //!< the newest checkpoint's path (empty: none yet)
   double lastProgressWall_ = -1.0e300;
 };
 

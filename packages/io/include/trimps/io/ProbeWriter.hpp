@@ -3,6 +3,8 @@
 //! of a run that dies is complete up to its last recorded step.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -14,11 +16,18 @@ namespace trimps {
 class ProbeWriter {
  public:
   //! Creates or truncates path and writes the header line. flushEvery: the file is flushed after
-  //! this many rows (1, the default, costs one write call per row, negligible next to a time step).
-  //! Throws std::runtime_error naming the path if the file cannot be opened or written, if a column
-  //! name is empty, contains a comma, quote, carriage return or newline, is "time", or is repeated,
-  //! or if flushEvery < 1.
+  //! this many rows, and at the first row two seconds or more after the last flush, so that a file
+  //! being watched (or left by a killed run) is never far behind; (1, the default, costs one write call per row,
+  //! negligible next to a time step). Throws std::runtime_error naming the path if the file cannot be opened or
+  //! written, if a column name is empty, contains a comma, quote, carriage return or newline, is "time", or is
+  //! repeated, or if flushEvery < 1.
   ProbeWriter(const std::string& path, const std::vector<std::string>& columnNames, int flushEvery = 1);
+  //! Continues the file of an earlier writer (a restarted run): path must start with the same
+  //! header and hold at least resumeAt bytes (that writer's size() when its run was checkpointed);
+  //! it is cut back to resumeAt bytes, so rows written after the checkpoint go, and rows are appended.
+  //! Throws std::runtime_error naming the path when the file is missing, shorter, or has another header.
+  ProbeWriter(const std::string& path, const std::vector<std::string>& columnNames, int flushEvery,
+              std::uint64_t resumeAt);
 
   //! Flushes the rows not yet flushed (errors are not reported from a destructor: call flush()).
   ~ProbeWriter();
@@ -33,6 +42,8 @@ class ProbeWriter {
   //! Pushes every recorded row to the file. Throws std::runtime_error naming the path on failure.
   void flush();
 
+  //! Bytes in the file once flushed: the header and every row recorded so far.
+  std::uint64_t size() const;
   //! Number of value columns (the time column excluded).
   int columnCount() const;
 
@@ -45,6 +56,8 @@ class ProbeWriter {
   int columnCount_;
   int flushEvery_;
   int rowsSinceFlush_ = 0;
+  std::uint64_t size_ = 0;
+  std::chrono::steady_clock::time_point lastFlush_;
 };
 
 }  // namespace trimps

@@ -26,6 +26,12 @@ namespace trimps {
 //! with parallel HDF5 (MPI-IO). Rank 0 alone creates the directories and writes the index. Every
 //! error, whether found in the input or reported by HDF5 or the file system on any rank, is thrown
 //! on every rank alike, so that no rank is left waiting in a collective call.
+//! The snapshots a writer has written: what a run restarted from a checkpoint continues.
+struct SnapshotSeries {
+  int count = 0;             //!< snapshots written
+  std::string gridElements;  //!< their XDMF <Grid> elements (rank 0's; empty on the other ranks)
+};
+
 class SnapshotWriter {
  public:
   //! Collective over comm: rank 0 creates directory/snapshots with its parents if absent, then all
@@ -36,6 +42,11 @@ class SnapshotWriter {
   //! Snapshot numbering starts at 0; files left in it by an earlier run are overwritten as the
   //! numbers are reached, and the index lists only the snapshots of this writer.
   SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm);
+  //! Collective: continues the series of an earlier writer into the same directory (a restarted
+  //! run): the next snapshot is number resume.count, snapshot files numbered from resume.count on
+  //! are removed, and the index is rewritten to list the series' snapshots. resume is read on rank 0.
+  SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm,
+                 const SnapshotSeries& resume);
 
   //! Collective: writes one snapshot at the given time (the same on every rank). block holds this
   //! rank's particles, which are consecutive rows of the snapshot: every global id on rank r is
@@ -52,6 +63,8 @@ class SnapshotWriter {
 
   //! Number of snapshots written by this writer (the same on every rank).
   int snapshotCount() const;
+  //! What a resumed writer needs (the grid elements on rank 0 only).
+  SnapshotSeries series() const;
 
   //! Path of the XDMF index, <directory>/particles.xdmf.
   const std::string& xdmfPath() const;

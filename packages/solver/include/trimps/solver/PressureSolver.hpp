@@ -94,6 +94,12 @@ class PressureSolver {
 
   double tolerance() const;
 
+  //! True when the next solve builds a new hierarchy whatever its matrix: none was built yet, the
+  //! last one has served rebuildInterval solves, or the last solve needed too many iterations. A
+  //! solver made afresh then behaves exactly like this one, which is what lets a run restarted from
+  //! a checkpoint written at such a step repeat the uninterrupted run bit for bit.
+  bool nextSolveBuildsPreconditioner() const;
+
  private:
   struct Persistent;  // Belos and MueLu objects, kept out of this header (they compile slowly)
   Teuchos::ParameterList belos_;
