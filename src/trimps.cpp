@@ -1,12 +1,14 @@
 //! \file trimps.cpp
 //! The `trimps` program: parses the command line, reads and validates the case, runs it.
-//! Exit codes: 0 success, 2 bad input (nothing written), 3 failed run (summary.json says why).
+//! Exit codes: 0 success, 2 bad input (nothing written), 3 failed run (summary.json says why; also when
+//! the set-up ran out of memory, once the output directory is known).
 #include <Kokkos_Core.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <mpi.h>
 
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -67,10 +69,25 @@ CommandLine parse(int argc, char** argv) {
   return c;
 }
 
+// A set-up that ran out of memory: said plainly, and in summary.json when the output directory is known.
+int outOfMemory(const std::exception& e, const std::string& casePath, const std::string& directory,
+                const trimps::Comm& comm) {
+  const std::string failure = "out of memory while setting up the run: " + trimps::firstLine(e);
+  if (comm.getRank() == 0) std::cerr << "trimps: error: " << failure << "\n";
+  if (directory.empty()) return exitRunFailed;
+  try {
+    trimps::writeSetupFailureSummary(directory, casePath, trimps::RunStatus::OutOfMemory, failure, comm);
+  } catch (const std::exception& summaryError) {
+    if (comm.getRank() == 0) std::cerr << "trimps: could not write summary.json: " << summaryError.what() << "\n";
+  }
+  return exitRunFailed;
+}
+
 int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& comm) {
   const bool root = comm->getRank() == 0;
   CommandLine command;
   std::unique_ptr<trimps::Simulation> simulation;
+  std::string outputDirectory;  // known once the case's keys are checked
   try {
     command = parse(argc, argv);
     if (command.help || command.describe) {
@@ -85,6 +102,12 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
         throw trimps::CaseError(command.casePath + ": " + e.what());
       }
     }
+    // The directory as Simulation chooses it, before the particles are generated: a set-up that runs out
+    // of memory leaves its summary.json there.
+    outputDirectory =
+        command.outputDirectory.empty()
+            ? trimps::validateCaseKeys(caseList, command.casePath).sublist("output").get<std::string>("directory")
+            : command.outputDirectory;
     trimps::SimulationOptions options;
     options.caseSource = command.casePath;
     options.outputDirectory = command.outputDirectory;
@@ -93,6 +116,9 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
   } catch (const trimps::CaseError& e) {
     if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
     return exitUsage;
+  } catch (const std::exception& e) {
+    if (!trimps::isOutOfMemory(e)) throw;
+    return outOfMemory(e, command.casePath, outputDirectory, *comm);
   }
   if (root) {
     const auto counts = simulation->particleCounts();
@@ -101,12 +127,21 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
               << " dummy particles, " << comm->getSize() << " rank(s), output in "
               << std::filesystem::absolute(simulation->outputDirectory()).string() << std::endl;
   }
-  if (command.preview) {
-    const std::string png = simulation->preview();
-    if (root) std::cout << "trimps: preview written: " << std::filesystem::absolute(png).string() << std::endl;
-    return exitSuccess;
+  trimps::RunStatus status = trimps::RunStatus::Completed;
+  try {
+    if (command.preview) {
+      const std::string png = simulation->preview();
+      if (root) std::cout << "trimps: preview written: " << std::filesystem::absolute(png).string() << std::endl;
+      return exitSuccess;
+    }
+    status = simulation->run();
+  } catch (const trimps::CaseError& e) {  // the output failed before the first step
+    if (root) std::cerr << "trimps: error: " << e.what() << "\n";
+    return exitUsage;
+  } catch (const std::exception& e) {  // out of memory before the first step: the run records its own
+    if (!trimps::isOutOfMemory(e)) throw;
+    return outOfMemory(e, command.casePath, outputDirectory, *comm);
   }
-  const trimps::RunStatus status = simulation->run();
   if (root) {
     const auto& s = simulation->statistics();
     std::cout << "trimps: " << (status == trimps::RunStatus::Completed ? "completed" : "FAILED") << " after " << s.steps
@@ -130,7 +165,8 @@ int main(int argc, char** argv) {
     try {
       code = runProgram(argc, argv, comm);
     } catch (const std::exception& e) {
-      std::cerr << "trimps: error: " << e.what() << "\n";
+      std::cerr << "trimps: error: " << (trimps::isOutOfMemory(e) ? "out of memory: " + trimps::firstLine(e) : e.what())
+                << "\n";
       code = exitRunFailed;
     }
   }

@@ -21,11 +21,13 @@ import copy
 import json
 import os
 import re
+import resource
 import shlex
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 # --- the tiny base case ---------------------------------------------------------------------------
 # 10 x 5 fluid particles in a 10 x 10 tank, l0 = 2 cm, two steps of 5 ms: a run takes well under a
@@ -184,7 +186,7 @@ class Context:
         shutil.copyfile(os.path.join(self.options.cases, name), path)
         return path
 
-    def trimps(self, args, ranks=1, timeout=120):
+    def trimps(self, args, ranks=1, timeout=120, memory_limit=None):
         command = [self.options.trimps] + [str(a) for a in args]
         if ranks > 1:
             check(self.options.mpiexec, "no --mpiexec given for a parallel run")
@@ -193,8 +195,10 @@ class Context:
         environment = dict(os.environ)
         if ranks == 1:
             environment.update({k: v for k, v in SINGLETON_MPI_ENVIRONMENT.items() if k not in os.environ})
+        # memory_limit: the address space allowed [bytes] (ulimit -v), to make allocations fail.
+        limit = (lambda: resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))) if memory_limit else None
         result = subprocess.run(command, cwd=self.workdir, env=environment, capture_output=True, text=True,
-                                timeout=timeout)
+                                timeout=timeout, preexec_fn=limit)
         self.runs.append((command, result))
         return result
 
@@ -849,6 +853,175 @@ register("preview", preview, labels=["mpi"])
 register("preview_bad_input", preview_bad_input)
 register("np2_valid_run", np2_valid_run, labels=["mpi"])
 register("np2_bad_input", np2_bad_input, labels=["mpi"])
+
+
+# --- limits: refused before any particle is made ---------------------------------------------------------
+# Each of these once ran out of memory or looped for ever; the estimate from the geometry now refuses
+# them within a second (TIMEOUT 60 s in CMakeLists.txt; the check allows 10 s).
+
+def quick_bad_input(ctx, case, args=(), contains=(), any_of=()):
+    start = time.monotonic()
+    bad_input(ctx, case, args=args, contains=contains, any_of=any_of)
+    elapsed = time.monotonic() - start
+    check(elapsed < 10.0, f"refused after {elapsed:.1f} s: the estimate must come before the lattice")
+
+
+def hydrostatic_case(ctx):
+    with open(ctx.options.example) as f:
+        return f.read()
+
+
+ESTIMATE = re.compile(r"needs about [0-9.e+]+ particles, more than trimps/particles/maximum count = [0-9]+")
+
+
+def limit_fine_spacing(ctx):
+    # l0 = 1 nm: 8e16 particles. It used to take all the memory of the machine, printing nothing.
+    quick_bad_input(ctx, hydrostatic_case(ctx), args=["--set", "particles/spacing=1e-9"],
+                    contains=["trimps/particles/spacing", "l0 = 1e-09 m", "this machine's default"])
+    result = ctx.runs[-1][1]
+    check(ESTIMATE.search(result.stderr), f"the message gives no estimate and limit: {result.stderr!r}")
+
+
+def limit_maximum_count(ctx):
+    quick_bad_input(ctx, hydrostatic_case(ctx), args=["--set", "particles/maximum count=100"],
+                    contains=["trimps/particles/spacing", "trimps/particles/maximum count = 100"])
+    check(ESTIMATE.search(ctx.runs[-1][1].stderr), "the message gives no estimate")
+    # The limit is an integer count, not negative.
+    bad_input(ctx, base_case(), args=["--set", "particles/maximum count=-1"],
+              contains=["trimps/particles/maximum count", "out of range"])
+
+
+def limit_tall_tank(ctx):
+    # 2^31 m: it ended in std::bad_alloc, exit 3, no summary.json.
+    quick_bad_input(ctx, with_value("geometry/tank/height", 2147483648.0),
+                    contains=["trimps/particles/spacing", "maximum count"])
+
+
+def far_polygon():
+    case = base_case()
+    section_of(case, "geometry")["fluid polygons"] = {
+        "far": {"points": [0.02, 0.12, 0.18, 0.12, -2.0e9, 0.18]}}
+    return case
+
+
+def limit_far_polygon_vertex(ctx):
+    # A fluid polygon's vertex at x = -2e9 m: its lattice loop never ended.
+    quick_bad_input(ctx, far_polygon(),
+                    contains=["trimps/geometry/fluid polygons/far/points", "vertex 2 (-2e+09, 0.18)",
+                              "outside the tank"])
+    # Without a tank the walls make the domain.
+    case = far_polygon()
+    geometry = section_of(case, "geometry")
+    geometry["tank"] = {"enabled": False}
+    geometry["walls"] = {"floor": {"points": [0.0, 0.2, 0.0, 0.0, 0.2, 0.0, 0.2, 0.2]}}
+    del case["trimps"]["probes"]
+    quick_bad_input(ctx, case,
+                    contains=["trimps/geometry/fluid polygons/far/points", "outside the box around the walls"])
+    # A coordinate beyond any lattice, or not finite, is refused the same way.
+    for value in [1.0e300, float("nan"), float("inf")]:
+        case = far_polygon()
+        section_of(case, "geometry/fluid polygons/far")["points"][4] = value
+        quick_bad_input(ctx, case, contains=["trimps/geometry/fluid polygons/far/points"])
+
+
+def limit_far_obstacle(ctx):
+    # An obstacle 4.5 km outside a 1 m tank was accepted and made 2.4 million wall particles.
+    case = base_case()
+    section_of(case, "geometry/tank").update({"x max": 1.0, "height": 1.0})
+    section_of(case, "geometry")["obstacles"] = {"rock": {"points": [4500.5, 0.1, 4500.7, 0.1, 4500.6, 0.3]}}
+    quick_bad_input(ctx, case, contains=["trimps/geometry/obstacles/rock/points", "vertex 0 (4500.5, 0.1)",
+                                         "lies 4499.5 m outside the tank's interior", "more than its size (1 m)"])
+
+
+def out_of_memory(ctx):
+    """A run whose memory is capped (RLIMIT_AS, ulimit -v) below its needs: exit 3 and summary.json's status
+    'out of memory', whether the set-up or the first step is where an allocation fails. 125 000 fluid
+    particles need about 300 MB (1650 bytes a particle, README.md "Limits", plus the libraries); the
+    caps bracket that, so at least one run fails for want of memory (measured: 200 and 300 MB fail in
+    the set-up, 400 and 500 MB in the first step, 800 MB completes)."""
+    case = with_value("particles/spacing", 0.0004)
+    case["trimps"]["time"].update({"dt": 0.0002, "end": 0.0002})  # one step, stable at this spacing
+    del case["trimps"]["probes"]
+    path = ctx.write_case(case)
+    out_of_memory_runs = 0
+    for megabytes in [200, 300, 400, 500]:
+        out = f"run-{megabytes}"
+        result = ctx.trimps([path, "--output", out, "--quiet"], memory_limit=megabytes << 20)
+        if result.returncode == 0:
+            continue
+        check(result.returncode == 3, f"{megabytes} MB: exit code {result.returncode}, expected 3 (or 0)")
+        check("out of memory" in result.stderr, f"{megabytes} MB: stderr does not say 'out of memory'")
+        check("Traceback" not in result.stderr, f"{megabytes} MB: a traceback on stderr")
+        summary = load_summary(ctx, out)
+        check(summary.get("status") == "out of memory", f"{megabytes} MB: summary status {summary.get('status')!r}")
+        check("out of memory" in summary.get("failure", ""), f"{megabytes} MB: failure {summary.get('failure')!r}")
+        out_of_memory_runs += 1
+    check(out_of_memory_runs > 0, "no run ran out of memory: the caps no longer bracket the case's needs")
+
+
+for _name, _function in [("limit_fine_spacing", limit_fine_spacing), ("limit_maximum_count", limit_maximum_count),
+                         ("limit_tall_tank", limit_tall_tank), ("limit_far_polygon_vertex", limit_far_polygon_vertex),
+                         ("limit_far_obstacle", limit_far_obstacle), ("out_of_memory", out_of_memory)]:
+    register(_name, _function)
+
+
+# --- output that cannot be written ---------------------------------------------------------------------
+# Before the first step it is bad input: exit 2, one plain line naming the path and the reason, no step.
+
+def unwritable_output_checks(ctx, output, contains, ranks=1):
+    result = ctx.trimps(hydrostatic_args(ctx) + ["--output", output], ranks=ranks)
+    check(result.returncode == 2, f"--output {output}: exit code {result.returncode}, expected 2")
+    err = result.stderr
+    check(err.count("trimps: error:") == 1, f"--output {output}: expected one error line, got {err!r}")
+    for text in contains:
+        check(text in err, f"--output {output}: the message does not contain {text!r}: {err!r}")
+    for raw in ["filesystem error", "Traceback", "HDF5-DIAG", "terminate called"]:
+        check(raw not in err, f"--output {output}: {raw!r} on stderr")
+    check("step " not in result.stdout, f"--output {output}: a step ran")
+
+
+def unwritable_output(ctx, ranks=1):
+    unwritable_output_checks(ctx, "/proc/trimps-run",
+                             ["cannot create the output directory '/proc/trimps-run'"], ranks=ranks)
+    with open(ctx.path("plain-file"), "w") as f:
+        f.write("not a directory\n")
+    unwritable_output_checks(ctx, ctx.path("plain-file", "run"),
+                             [f"cannot create the output directory '{ctx.path('plain-file', 'run')}'",
+                              "Not a directory"],
+                             ranks=ranks)
+    if os.geteuid() != 0:  # root writes into a read-only directory
+        os.mkdir(ctx.path("read-only"), 0o555)
+        unwritable_output_checks(ctx, ctx.path("read-only", "run"), ["read-only/run", "Permission denied"], ranks=ranks)
+
+
+def np2_unwritable_output(ctx):
+    unwritable_output(ctx, ranks=2)
+
+
+def full_disk_first_snapshot(ctx):
+    """The first snapshot on a full disk (a 150 kB tmpfs; the test passes without checking where it cannot
+    mount one): exit 2 naming the snapshot, no partial snapshot, no HDF5 error stack."""
+    disk = ctx.path("disk")
+    os.mkdir(disk)
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=150k", "tmpfs", disk], capture_output=True).returncode:
+        print("full_disk_first_snapshot: cannot mount a tmpfs here; not checked")
+        return
+    try:
+        # The example at l0 = 4 mm: a 400 kB snapshot.
+        result = ctx.trimps([ctx.options.example, "--set", "time/end=0.002", "--output", os.path.join(disk, "run")])
+        check(result.returncode == 2, f"exit code {result.returncode}, expected 2")
+        check("snapshot_000000.h5" in result.stderr, "the message does not name the snapshot")
+        check("bytes free on its file system" in result.stderr, "the message does not give the free space")
+        check("HDF5-DIAG" not in result.stderr and "#000:" not in result.stderr, "HDF5's error stack on stderr")
+        snapshots = os.listdir(os.path.join(disk, "run", "snapshots"))
+        check(snapshots == [], f"a partial snapshot was left: {snapshots}")
+    finally:
+        subprocess.run(["umount", "-l", disk], capture_output=True)
+
+
+register("unwritable_output", unwritable_output)
+register("np2_unwritable_output", np2_unwritable_output, labels=["mpi"])
+register("full_disk_first_snapshot", full_disk_first_snapshot, labels=["io"])
 
 
 # --- driver -----------------------------------------------------------------------------------------

@@ -557,8 +557,8 @@ TEST(Geometry, ListsFromTextAndOverrides) {
   ASSERT_EQ(points.size(), 4);
   EXPECT_EQ(points[1], 0.2);
   EXPECT_THROW(trimps::applyOverride(c, "geometry/walls/w/points=0.1, 0.2"), trimps::CaseError);
-  // Integer lists (YAML [0, 0, 1, 1]) are accepted as reals.
-  Teuchos::ParameterList d = tankCase(0.3, 0.3, 0.1, 0.1);
+  // Integer lists (YAML [0, 0, 1, 1]) are accepted as reals (in a tank they do not lie far outside of).
+  Teuchos::ParameterList d = tankCase(2.0, 2.0, 0.1, 0.1);
   d.sublist("geometry").sublist("walls").sublist("w").set("points", Teuchos::Array<int>({1, 1, 2, 1}));
   EXPECT_NO_THROW(trimps::validateCase(d, "test.yaml"));
 }
@@ -590,6 +590,60 @@ TEST(Geometry, WallsOnlyCase) {
   // Off the lattice: a box edge not a whole number of spacings from the origin.
   c.sublist("geometry").sublist("fluid").sublist("water").set("x min", 0.0);
   expectError(c, {"trimps/geometry/fluid/water/x min", "not a whole number of spacings"});
+}
+
+// The estimate that refuses a case too large before generating it: never below the count made, and
+// within a factor 2 of it, on a tank, slopes, an obstacle, fluid polygons and a walls-only box.
+TEST(Geometry, EstimateBoundsTheParticlesMade) {
+  Teuchos::ParameterList obstacle = tankCase(0.3, 0.3, 0.3, 0.2);
+  obstacle.sublist("geometry")
+      .sublist("obstacles")
+      .sublist("rock")
+      .set("points", list({0.1, 0.0, 0.2, 0.0, 0.15, 0.08}));
+  Teuchos::ParameterList walls = baseCase();
+  walls.sublist("geometry").sublist("tank").set("enabled", false);
+  walls.sublist("geometry")
+      .sublist("walls")
+      .sublist("box")
+      .set("points", list({0.0, 0.0, 0.2, 0.0, 0.2, 0.2, 0.0, 0.2}))
+      .set("closed", true);
+  walls.sublist("geometry")
+      .sublist("fluid")
+      .sublist("water")
+      .set("x min", 0.0)
+      .set("x max", 0.2)
+      .set("y min", 0.0)
+      .set("y max", 0.1);
+  const std::vector<std::pair<std::string, Teuchos::ParameterList>> cases = {
+      {"tank", tankCase(0.5, 0.4, 0.2, 0.3)},
+      {"thick walls", tankCase(0.3, 0.3, 0.1, 0.1, 3, 4)},
+      {"slope", slopeCase(0.4)},
+      {"steep slope", slopeCase(1.5)},
+      {"obstacle", obstacle},
+      {"walls only", walls}};
+  for (const auto& [name, raw] : cases) {
+    const auto geometry = trimps::readCaseGeometry(trimps::validateCase(raw, "test.yaml"));
+    const double made = static_cast<double>(trimps::generateParticles(geometry).size());
+    const trimps::GeometryEstimate estimate = trimps::estimateGeometry(geometry);
+    EXPECT_GE(estimate.particles, made) << name;
+    EXPECT_LE(estimate.particles, 2.0 * made) << name;
+    EXPECT_GE(estimate.latticePoints, estimate.particles) << name;
+  }
+  // A coordinate that is not finite gives an infinite estimate, which no limit admits.
+  auto geometry = trimps::readCaseGeometry(trimps::validateCase(tankCase(0.3, 0.3, 0.1, 0.1), "test.yaml"));
+  geometry.fluids.front().polygon[1].x = std::nan("");
+  EXPECT_FALSE(trimps::estimateGeometry(geometry).particles <= 1.0e300);
+}
+
+TEST(Geometry, AVertexFarOutsideTheTankIsRejected) {
+  Teuchos::ParameterList c = tankCase(0.3, 0.3, 0.1, 0.1);
+  // 0.29 m outside a 0.3 m tank: allowed (a wall may reach out of the tank).
+  c.sublist("geometry").sublist("obstacles").sublist("near").set("points", list({0.5, 0.1, 0.55, 0.1, 0.52, 0.3}));
+  EXPECT_NO_THROW(trimps::checkGeometryExtent(trimps::readCaseGeometry(trimps::validateCase(c, "test.yaml"))));
+  c.sublist("geometry").sublist("obstacles").sublist("near").set("points", list({0.5, 0.1, 0.55, 0.1, 0.65, 0.3}));
+  expectError(c, {"trimps/geometry/obstacles/near/points", "vertex 2 (0.65, 0.3)",
+                  "lies 0.35 m outside the tank's "
+                  "interior [0, 0.3] x [0, 0.3], more than its size (0.3 m)"});
 }
 
 }  // namespace

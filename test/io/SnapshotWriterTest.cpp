@@ -3,6 +3,7 @@
 //! byte-for-byte determinism of the files, and the error reports.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -267,6 +268,35 @@ TEST_F(SnapshotWriterTest, WriteFailureNamesTheFileAndTheHdf5Call) {
   H5Eset_auto2(H5E_DEFAULT, printer, printerData);
   EXPECT_EQ(writer.snapshotCount(), 0);
   EXPECT_FALSE(fs::exists(writer.xdmfPath()));
+}
+
+TEST_F(SnapshotWriterTest, FullDiskLeavesNoPartialFileAndPrintsNoHdf5Stack) {
+  // A full disk, made by a 128 kB tmpfs (mounting it needs root; elsewhere the test is skipped).
+  const fs::path disk = directory_ / "disk";
+  fs::create_directories(disk);
+  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=128k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  struct Unmount {
+    fs::path path;
+    ~Unmount() { umount2(path.c_str(), MNT_DETACH); }
+  } unmount{disk};
+  trimps::SnapshotWriter writer((disk / "run").string(), comm());
+  writer.write(makeParticles(3, 0), 0.0);
+  // 20 000 particles take 1.4 MB: the write fails part way.
+  ::testing::internal::CaptureStderr();
+  std::string message;
+  try {
+    writer.write(makeParticles(20000, 1), 0.5);
+  } catch (const std::runtime_error& error) {
+    message = error.what();
+  }
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  ASSERT_FALSE(message.empty()) << "expected std::runtime_error";
+  EXPECT_NE(message.find(writer.snapshotPath(1)), std::string::npos) << message;
+  EXPECT_NE(message.find("bytes free on its file system"), std::string::npos) << message;
+  EXPECT_EQ(printed, "") << "HDF5 printed its error stack";
+  EXPECT_FALSE(fs::exists(writer.snapshotPath(1))) << "the partial snapshot was left";
+  EXPECT_TRUE(fs::exists(writer.snapshotPath(0)));
+  EXPECT_EQ(writer.snapshotCount(), 1);
 }
 
 }  // namespace

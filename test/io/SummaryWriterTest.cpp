@@ -3,6 +3,7 @@
 //! read back exactly, non-finite values and the atomic file write. Python's json module reads the
 //! same kind of document in the io_json_python test.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -184,6 +185,26 @@ TEST_F(WriteJsonFileTest, KeepsTheOldFileWhenTheRenameFails) {
   }
   EXPECT_TRUE(fs::is_directory(path / "inside"));
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+}
+
+TEST_F(WriteJsonFileTest, FullDiskLeavesNoTemporaryFile) {
+  // A full disk, made by a 64 kB tmpfs (mounting it needs root; elsewhere the test is skipped).
+  const fs::path disk = directory_ / "disk";
+  fs::create_directories(disk);
+  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  struct Unmount {
+    fs::path path;
+    ~Unmount() { umount2(path.c_str(), MNT_DETACH); }
+  } unmount{disk};
+  const fs::path path = disk / "summary.json";
+  try {
+    trimps::writeJsonFile(path.string(), Json{{"text", std::string(1 << 20, 'x')}});
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos) << error.what();
+  }
+  EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+  EXPECT_FALSE(fs::exists(path));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "trimps/case/CaseDescription.hpp"
 
 #include <Teuchos_Array.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +23,51 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 
 [[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& problem) {
   throw CaseError(source + ": " + path + ": " + problem);
+}
+
+// The peak memory of a run per particle. Measured (2026-12-18, 1 rank, /usr/bin/time -v, 3 to 6 steps): the
+// Martin & Moyce dam break at l0 = a/160 (58 912 particles) and a/320 (220 192), peak resident sets of
+// 164.8 and 422.4 MB with CMPS-HS (1636 bytes a particle between the two), 171.5 and 431.3 MB with the
+// enhanced method (1650).
+constexpr double bytesPerParticle = 1650.0;
+// The default limit keeps half the memory free: the estimate is rough, and the machine runs more than one case.
+constexpr double memorySafetyFactor = 2.0;
+// The layer grid and the fluid regions' boxes cost the generator 8 to 50 bytes a lattice point: up to 16
+// points a particle stay below the particles' own share.
+constexpr double latticePointsPerParticle = 16.0;
+
+std::string approximate(double v) {
+  std::ostringstream out;
+  out.precision(3);
+  out << v;
+  return out.str();
+}
+
+//! Refuses, before any lattice point is visited, a geometry whose particles or lattice would not fit
+//! within particles/maximum count.
+void checkParticleBudget(const Teuchos::ParameterList& c, const CaseGeometry& geometry, const std::string& source) {
+  const std::string particlesPath = std::string(caseRootName) + "/particles";
+  const int configured = c.sublist("particles").get<int>("maximum count");
+  const double limit = configured > 0 ? configured : static_cast<double>(defaultMaximumParticleCount());
+  const std::string limitText =
+      particlesPath + "/maximum count = " + std::to_string(static_cast<long long>(limit)) +
+      (configured > 0 ? std::string()
+                      : " (this machine's default: its memory over " + approximate(memorySafetyFactor) + " x " +
+                            std::to_string(static_cast<int>(bytesPerParticle)) + " bytes a particle)");
+  const GeometryEstimate estimate = estimateGeometry(geometry);
+  if (!(estimate.particles <= limit)) {
+    fail(source, particlesPath + "/spacing",
+         "at l0 = " + approximate(geometry.spacing) + " m the geometry needs about " + approximate(estimate.particles) +
+             " particles, more than " + limitText + ": coarsen the spacing, shrink the geometry or raise the limit");
+  }
+  if (!(estimate.latticePoints <= latticePointsPerParticle * limit)) {
+    fail(source, geometry.path,
+         "at l0 = " + approximate(geometry.spacing) +
+             " m the lattice around the walls, obstacles and fluid spans "
+             "about " +
+             approximate(estimate.latticePoints) + " points, more than " + approximate(latticePointsPerParticle) +
+             " a particle of " + limitText + ": the shapes' boxes are far larger than their particles");
+  }
 }
 
 std::vector<Vec2> pointsOf(const Teuchos::ParameterList& item) {
@@ -300,6 +346,8 @@ CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::
   checkPointLists(c, source);
   d.geometry = readCaseGeometry(c);
   try {
+    checkGeometryExtent(d.geometry);
+    checkParticleBudget(c, d.geometry, source);
     d.particles = checkAndGenerate(d.geometry);
   } catch (const GeometryError& e) {
     throw CaseError(source + ": " + e.what());
@@ -343,6 +391,15 @@ CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::
 
   d.wavemaker = readWavemaker(c, d.particles, source);
   return d;
+}
+
+long long defaultMaximumParticleCount() {
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  // Without the figure (a sysconf failure) the limit of a 4 GiB machine.
+  const double memory = pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize)
+                                                  : 4.0 * 1024.0 * 1024.0 * 1024.0;
+  const double count = memory / (memorySafetyFactor * bytesPerParticle);
+  return static_cast<long long>(std::min(count, static_cast<double>(std::numeric_limits<int>::max())));
 }
 
 Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source) {

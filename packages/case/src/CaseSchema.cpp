@@ -166,7 +166,13 @@ std::vector<SectionSpec> operatorSections() {
                   real("kinematic viscosity", "1.0e-6", "nu [m^2/s]; 0 switches viscosity off", 0.0)};
 
   SectionSpec particles = section("particles", "The particle lattice.", true);
-  particles.keys = {positive("spacing", "", "initial particle spacing l0 [m]")};
+  particles.keys = {
+      positive("spacing", "", "initial particle spacing l0 [m]"),
+      integer("maximum count", "0",
+              "the most particles a case may need, estimated from the geometry before any is made (a larger one is "
+              "refused as bad input); 0: this machine's physical memory over 2 x 1650 bytes a particle (README.md, "
+              "\"Limits\")",
+              0)};
 
   SectionSpec kernel = section("kernel", "Radii of influence r_e, in multiples of the spacing l0.");
   // 3.1 l0 for every operator: with 2.1 l0 the number density of the square lattice responds 1.42

@@ -1,6 +1,7 @@
 //! \file RunSummary.cpp
 //! summary.json: the machine-readable record of a run (what ran, how it went, where the sensors sat).
 #include <algorithm>
+#include <filesystem>
 
 #include "trimps/distribution/Collective.hpp"
 #include "trimps/driver/Simulation.hpp"
@@ -9,14 +10,6 @@
 namespace trimps {
 
 namespace {
-
-const char* statusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::SolverFailed: return "solver failed";
-    default: return "blew up";
-  }
-}
 
 // The scheme's components by their case-file names.
 Json schemeSummary(const Method& m) {
@@ -130,6 +123,28 @@ Json wavemakerSummary(const WavemakerSettings& w) {
 
 }  // namespace
 
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::SolverFailed: return "solver failed";
+    case RunStatus::OutOfMemory: return "out of memory";
+    default: return "blew up";
+  }
+}
+
+void writeSetupFailureSummary(const std::string& directory, const std::string& caseSource, RunStatus status,
+                              const std::string& failure, const Comm& comm) {
+  agreeOnFailure(comm, [&] {
+    if (comm.getRank() != 0) return;
+    std::filesystem::create_directories(directory);
+    writeJsonFile(directory + "/summary.json", Json{{"case", caseSource},
+                                                    {"status", runStatusName(status)},
+                                                    {"failure", failure},
+                                                    {"ranks", comm.getSize()},
+                                                    {"steps", 0}});
+  });
+}
+
 void Simulation::writeSummary() const {
   // Collective first: the largest communication volume of any rank.
   const CommunicationVolume volume = distributed_->communicationVolume();
@@ -166,7 +181,7 @@ void Simulation::writeSummary() const {
   const Json summary{{"case", case_.source},
                      {"method", case_.method.name},
                      {"scheme", schemeSummary(case_.method)},
-                     {"status", statusName(s.status)},
+                     {"status", runStatusName(s.status)},
                      {"failure", s.failure},
                      {"ranks", comm_->getSize()},
                      {"distribution", distribution},

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include "trimps/case/CaseError.hpp"
 #include "trimps/distribution/Collective.hpp"
 #include "trimps/io/PreviewImage.hpp"
 #include "trimps/io/ProbeWriter.hpp"
@@ -51,13 +53,38 @@ double nextOutputTime(double time, double interval, double dt) {
   return next;
 }
 
+// The run directory with its parents; the message names it and the reason.
+void createOutputDirectory(const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw std::runtime_error("cannot create the output directory '" + directory + "': " + error.message());
+  if (!std::filesystem::is_directory(directory)) {
+    throw std::runtime_error("cannot create the output directory '" + directory + "': it is not a directory");
+  }
+}
+
+// Output that fails before the first step (an unwritable or full directory) is the case's fault, not the
+// run's: it is raised as CaseError, which the program reports as bad input. Collective when f is: f raises
+// its errors on every rank (agreeOnFailure, the snapshot writer), so every rank throws the CaseError.
+template <class Function>
+void beforeTheFirstStep(Function&& f) {
+  try {
+    std::forward<Function>(f)();
+  } catch (const CaseError&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (isOutOfMemory(e)) throw;
+    throw CaseError(e.what());
+  }
+}
+
 // The run's CSV files (probes.csv, sensors.csv, steps.csv), all rank 0's: elsewhere they stay empty.
 struct RunFiles {
   std::unique_ptr<ProbeWriter> probes, sensors, steps;
 
   void open(const std::string& directory, const std::vector<Probe>& probeList, const Sensors& sensorList,
             bool logSteps) {
-    std::filesystem::create_directories(directory);
+    createOutputDirectory(directory);
     std::vector<std::string> names;
     for (const auto& p : probeList) names.push_back(p.name);
     probes = std::make_unique<ProbeWriter>(directory + "/probes.csv", names);
@@ -98,6 +125,16 @@ struct RunFiles {
 };
 
 }  // namespace
+
+bool isOutOfMemory(const std::exception& e) {
+  return dynamic_cast<const std::bad_alloc*>(&e) != nullptr ||
+         std::string(e.what()).find("Kokkos failed to allocate memory") != std::string::npos;
+}
+
+std::string firstLine(const std::exception& e) {
+  const std::string text = e.what();
+  return text.substr(0, text.find('\n'));
+}
 
 Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options)
     : Simulation(describeCase(caseList, options.caseSource), std::move(comm), options) {}
@@ -244,17 +281,19 @@ RunStatus Simulation::run() {
     snapshots->write(distributed_->ownedInGlobalIdOrder(), time_);
     stepper_->phaseTimes().output += wall() - t0;
   };
-  // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
-  agreeOnFailure(*comm_, [&] {
-    if (writer) files.open(outputDirectory_, case_.probes, sensors_, case_.output.stepLog);
-  });
-  snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
   stepper_->updateNumberDensity();
+  beforeTheFirstStep([&] {
+    // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
+    agreeOnFailure(*comm_, [&] {
+      if (writer) files.open(outputDirectory_, case_.probes, sensors_, case_.output.stepLog);
+    });
+    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
+  });
   if (writer && !options_.quiet && !case_.wavemaker.description.empty()) {
     std::ostream& out = options_.progress ? *options_.progress : std::cout;
     out << case_.wavemaker.description << std::endl;
   }
-  writeSnapshot();
+  beforeTheFirstStep(writeSnapshot);
 
   double nextSnapshot = firstSnapshotInterval > 0.0 ? firstSnapshotInterval : end;
   double nextProbe = firstProbeInterval;
@@ -290,9 +329,16 @@ RunStatus Simulation::run() {
       printProgress(report, wall(), statistics_.steps == 1 || last);
     }
   } catch (const std::exception& e) {
+    if (isOutOfMemory(e)) {
+      statistics_.status = RunStatus::OutOfMemory;
+      std::ostringstream msg;
+      msg << "out of memory at step " << statistics_.steps + 1 << " (t = " << time_ << " s, " << counts_.total()
+          << " particles): " << firstLine(e);
+      statistics_.failure = msg.str();
+    }
     if (statistics_.status == RunStatus::Completed) statistics_.status = RunStatus::BlewUp;
     if (statistics_.failure.empty() || statistics_.status == RunStatus::BlewUp) statistics_.failure = e.what();
-    if (writer) std::cerr << "trimps: run failed: " << e.what() << "\n";
+    if (writer) std::cerr << "trimps: run failed: " << statistics_.failure << "\n";
     // Keep the state the run failed in, for a look in ParaView (non-finite values included).
     try {
       writeSnapshot();
@@ -313,11 +359,13 @@ RunStatus Simulation::run() {
 
 std::string Simulation::preview() {
   stepper_->updateNumberDensity();
-  agreeOnFailure(*comm_, [&] {
-    if (comm_->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
+  beforeTheFirstStep([&] {
+    agreeOnFailure(*comm_, [&] {
+      if (comm_->getRank() == 0) createOutputDirectory(outputDirectory_);
+    });
+    SnapshotWriter snapshots(outputDirectory_, comm_);
+    snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
   });
-  SnapshotWriter snapshots(outputDirectory_, comm_);
-  snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
 
   // The probes and pressure sensors are marked on the picture of the particles.
   std::vector<PreviewMarker> markers;

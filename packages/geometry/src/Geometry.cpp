@@ -363,6 +363,113 @@ std::string polygonsOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>&
 
 }  // namespace
 
+namespace {
+
+//! An axis-aligned box around points (empty: infinite bounds the wrong way round).
+struct Extent {
+  double xa = infinity, xb = -infinity, ya = infinity, yb = -infinity;
+  void include(Vec2 p) {
+    xa = std::min(xa, p.x);
+    xb = std::max(xb, p.x);
+    ya = std::min(ya, p.y);
+    yb = std::max(yb, p.y);
+  }
+  bool empty() const { return !(xa <= xb); }
+};
+
+Extent extentOf(const std::vector<Vec2>& points) {
+  Extent e;
+  for (const auto& p : points) e.include(p);
+  return e;
+}
+
+//! Lattice points of boxAround(points, margin): the index range rounds out by up to two on each side.
+double boxPoints(const Extent& e, double margin, double l0) {
+  return ((e.xb - e.xa + 2.0 * margin) / l0 + 5.0) * ((e.yb - e.ya + 2.0 * margin) / l0 + 5.0);
+}
+
+bool finite(const std::vector<Vec2>& points) {
+  return std::all_of(points.begin(), points.end(), [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+GeometryEstimate estimateGeometry(const CaseGeometry& g) {
+  const double l0 = g.spacing;
+  GeometryEstimate e;
+  bool allFinite = std::isfinite(l0) && l0 > 0.0;
+  Extent grid;  // the layer grid: the union of the shapes' boxes
+  double gridMargin = 0.0;
+  for (const auto& s : g.shapes) {
+    const size_t n = s.points.size();
+    if (n < 2) continue;
+    allFinite = allFinite && finite(s.points);
+    const double depth = s.wallLayers + s.dummyLayers;  // the band, in spacings
+    const size_t segments = s.closed ? n : n - 1;
+    for (size_t k = 0; k < segments; ++k) e.particles += (norm(s.points[(k + 1) % n] - s.points[k]) / l0 + 1.0) * depth;
+    // A convex corner fills a square of the band's depth (the miter join).
+    e.particles += static_cast<double>(n) * (depth + 1.0) * (depth + 1.0);
+    const Extent box = extentOf(s.points);
+    const double margin = (depth + 1.0) * l0;
+    e.latticePoints += boxPoints(box, margin, l0);
+    grid.include({box.xa, box.ya});
+    grid.include({box.xb, box.yb});
+    gridMargin = std::max(gridMargin, margin);
+  }
+  if (!grid.empty()) e.latticePoints += boxPoints(grid, gridMargin, l0);
+  for (const auto& r : g.fluids) {
+    allFinite = allFinite && finite(r.polygon);
+    const Extent box = extentOf(r.polygon);
+    const double width = (box.xb - box.xa) / l0, height = (box.yb - box.ya) / l0;
+    const double wet = std::max(0.0, std::min(box.yb, r.level) - box.ya) / l0;  // below the still-water level
+    e.particles += (width + 1.0) * (wet + 1.0);
+    e.latticePoints += (width + 3.0) * (height + 3.0);
+  }
+  if (!allFinite) e.particles = e.latticePoints = infinity;
+  return e;
+}
+
+void checkGeometryExtent(const CaseGeometry& g) {
+  if (!std::isfinite(g.origin.x) || !std::isfinite(g.origin.y)) fail(g.path + "/lattice origin", "must be finite");
+  const GeometryShape* tank = nullptr;
+  for (const auto& s : g.shapes)
+    if (s.kind == GeometryShape::Kind::Tank) tank = &s;
+  Extent domain;
+  for (const auto& s : g.shapes)
+    if (tank == nullptr || &s == tank)
+      for (const auto& p : s.points) domain.include(p);
+  // A lattice index is a long long, and the lattice's points are exact in double below 2^52 spacings.
+  const double farthestIndex = 4.0e15;
+  const double size = std::max(domain.xb - domain.xa, domain.yb - domain.ya);
+  const std::string where = tank != nullptr ? "the tank's interior" : "the box around the walls and obstacles";
+  auto check = [&](const std::string& path, const std::vector<Vec2>& points) {
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Vec2 p = points[k];
+      const std::string vertex = "vertex " + std::to_string(k) + " " + text(p);
+      if (!(std::abs(p.x - g.origin.x) / g.spacing < farthestIndex &&
+            std::abs(p.y - g.origin.y) / g.spacing < farthestIndex)) {
+        fail(path, vertex + " is too far from the lattice origin " + text(g.origin) + " for the lattice to number");
+      }
+      if (domain.empty()) continue;
+      const double outside = std::max({domain.xa - p.x, p.x - domain.xb, domain.ya - p.y, p.y - domain.yb, 0.0});
+      if (!(outside <= size)) {
+        fail(path, vertex + " lies " + number(outside) + " m outside " + where + " [" + number(domain.xa) + ", " +
+                       number(domain.xb) + "] x [" + number(domain.ya) + ", " + number(domain.yb) +
+                       "], more than its size (" + number(size) + " m)");
+      }
+    }
+  };
+  // The shapes that make the domain lie in it: for them only the distance to the lattice origin counts.
+  for (const auto& s : g.shapes) check(&s == tank ? s.path : s.path + "/points", s.points);
+  for (const auto& r : g.fluids) check(r.box ? r.path : r.path + "/points", r.polygon);
+}
+
 std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& g) {
   const double l0 = g.spacing;
   if (g.shapes.empty()) {

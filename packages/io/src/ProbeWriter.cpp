@@ -4,7 +4,9 @@
 
 #include "RoundTripNumber.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <stdexcept>
 
 namespace trimps {
@@ -37,8 +39,13 @@ ProbeWriter::ProbeWriter(const std::string& path, const std::vector<std::string>
     : path_(path), columnCount_(static_cast<int>(columnNames.size())), flushEvery_(flushEvery) {
   if (flushEvery < 1) throwProbeError(path, "flushEvery must be at least 1, got " + std::to_string(flushEvery));
   checkColumnNames(path, columnNames);
+  errno = 0;
   stream_.open(path, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!stream_.is_open()) throwProbeError(path, "cannot open the file for writing");
+  // The file stream keeps no reason; the failed open(2) left it in errno.
+  if (!stream_.is_open()) {
+    throwProbeError(path, std::string("cannot open the file for writing") +
+                              (errno ? ": " + std::string(std::strerror(errno)) : ""));
+  }
   std::string header = "time";
   for (const std::string& name : columnNames) header.append(",").append(name);
   header.push_back('\n');

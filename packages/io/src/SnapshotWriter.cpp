@@ -47,13 +47,33 @@ MPI_Comm rawCommunicator(const Teuchos::RCP<const Teuchos::Comm<int>>& comm) {
       "trimps::SnapshotWriter: the communicator is neither a Teuchos::MpiComm nor a Teuchos::SerialComm");
 }
 
+//! The root rank's message on every rank.
+std::string broadcastFrom(MPI_Comm comm, int root, std::string message) {
+  unsigned long long length = message.size();
+  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, root, comm);
+  message.resize(static_cast<std::size_t>(length));
+  if (length > 0) MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, root, comm);
+  return message;
+}
+
 //! Rank 0's failure message (empty: it succeeded) on every rank, so that all throw the same error
 //! or none, and none goes on alone into the next collective call.
-std::string broadcastFromRoot(MPI_Comm comm, std::string message) {
-  unsigned long long length = message.size();
-  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
-  message.resize(static_cast<std::size_t>(length));
-  if (length > 0) MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, 0, comm);
+std::string broadcastFromRoot(MPI_Comm comm, std::string message) { return broadcastFrom(comm, 0, std::move(message)); }
+
+//! The innermost entry of HDF5's error stack, which names the cause (a write that reached the file
+//! system gives its errno text: "No space left on device"); empty when the stack is empty. Clears
+//! the stack. Its automatic printing is off (the constructor), so this is the one report of it.
+std::string innermostHdf5Error() {
+  std::string message;
+  const H5E_walk2_t innermost = [](unsigned n, const H5E_error2_t* error, void* data) -> herr_t {
+    if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(data) = error->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &message);
+  H5Eclear2(H5E_DEFAULT);
+  // The POSIX driver's text lists every offset and size of the write; its reason is what matters.
+  constexpr std::size_t longest = 300;
+  if (message.size() > longest) message = message.substr(0, longest) + "...";
   return message;
 }
 
@@ -69,12 +89,16 @@ struct Collective {
   //! others waiting in the next collective HDF5 call. One small all-reduce per call: a snapshot
   //! makes a few dozen, noise next to the writing itself.
   void agree(bool succeeded, const std::string& call) const {
+    const std::string cause = succeeded ? std::string() : innermostHdf5Error();
     const int mine = succeeded ? size : rank;
     int lowestFailing = size;
     MPI_Allreduce(&mine, &lowestFailing, 1, MPI_INT, MPI_MIN, comm);
     if (lowestFailing == size) return;
+    // The cause as the failing rank saw it, on every rank, so that all throw the same message.
+    const std::string reason = broadcastFrom(comm, lowestFailing, cause);
     const std::string where = size > 1 ? " on rank " + std::to_string(lowestFailing) : std::string();
-    throw std::runtime_error("trimps::SnapshotWriter: " + call + " failed" + where + " for '" + path + "'");
+    throw std::runtime_error("trimps::SnapshotWriter: " + call + " failed" + where + " for '" + path + "'" +
+                             (reason.empty() ? std::string() : ": " + reason));
   }
 };
 
@@ -324,6 +348,8 @@ void writeIndexFile(const std::string& xdmfPath, const std::string& gridElements
     out << xml;
     out.close();
     if (!out) {
+      std::error_code ignored;
+      fs::remove(temporaryPath, ignored);
       throw std::runtime_error("trimps::SnapshotWriter: cannot write '" + temporaryPath + "'");
     }
   }
@@ -345,6 +371,9 @@ SnapshotWriter::SnapshotWriter(const std::string& directory, Teuchos::RCP<const 
   MPI_Initialized(&initialized);
   if (!initialized) throw std::logic_error("trimps::SnapshotWriter: MPI is not initialised");
   const MPI_Comm raw = rawCommunicator(comm_);
+  // HDF5 prints its whole error stack (dozens of lines a failure) unless told not to; the failures are
+  // reported by the exceptions thrown here, with the stack's innermost cause.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 
   // Rank 0 alone touches the file system: on a shared file system concurrent creates of one
   // directory race, and the other ranks need only know that it exists before they write into it.
@@ -397,7 +426,8 @@ void SnapshotWriter::write(const HostParticles& block, double time) {
     id[row] = block.globalId(i);
   }
 
-  {
+  bool created = false;  // the file exists, truncated: a failure from then on leaves a partial snapshot
+  try {
     // The root group's creation properties come from the file creation list: untimed as well.
     Hdf5Handle creation(H5Pcreate(H5P_FILE_CREATE), H5Pclose, collective, "H5Pcreate(H5P_FILE_CREATE)");
     checkStatus(H5Pset_obj_track_times(creation.get(), false), collective, "H5Pset_obj_track_times (file)");
@@ -408,6 +438,7 @@ void SnapshotWriter::write(const HostParticles& block, double time) {
     checkStatus(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), collective, "H5Pset_dxpl_mpio");
     Hdf5Handle file(H5Fcreate(collective.path.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()), H5Fclose,
                     collective, "H5Fcreate");
+    created = true;
     {
       const Hdf5Handle datasetCreation = datasetCreationProperties(collective);
       const hid_t fileId = file.get(), untimed = datasetCreation.get(), collectiveTransfer = transfer.get();
@@ -429,6 +460,21 @@ void SnapshotWriter::write(const HostParticles& block, double time) {
       writeTimeAttribute(fileId, collective, time);
     }
     file.close(collective, "H5Fclose");
+  } catch (...) {
+    if (!created) throw;
+    // A partial file would read as a snapshot (a full disk cuts it anywhere); the index never named it.
+    // The handles are closed by now, on every rank alike: the failure was agreed collectively.
+    std::error_code ignored;
+    if (collective.rank == 0) fs::remove(collective.path, ignored);
+    try {
+      throw;
+    } catch (const std::runtime_error& error) {
+      // MPI-IO reports a failed write without its errno: the free space tells a full disk.
+      const fs::space_info space = fs::space(fs::path(collective.path).parent_path(), ignored);
+      if (ignored) throw;
+      throw std::runtime_error(std::string(error.what()) + " (" + std::to_string(space.available) +
+                               " bytes free on its file system)");
+    }
   }
 
   if (collective.rank == 0) {

@@ -89,6 +89,10 @@ struct CaseDescription {
 //! should, an empty fine window, an unusable wavemaker design or motion file.
 CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::string& source);
 
+//! The default of particles/maximum count: this machine's physical memory over twice the memory a
+//! particle takes in a run (CaseDescription.cpp: the measurement).
+long long defaultMaximumParticleCount();
+
 //! describeCase(caseList, source).validated: the complete list, after every check.
 Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source);
 

@@ -4,6 +4,7 @@
 //! and so can be any other Trilinos-based code.
 #pragma once
 
+#include <exception>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -26,7 +27,24 @@ struct SimulationOptions {
 };
 
 //! How a run ended. The program maps Completed to exit 0 and everything else to exit 3.
-enum class RunStatus { Completed, SolverFailed, BlewUp };
+//! OutOfMemory: an allocation failed (std::bad_alloc, also Kokkos' allocation failure).
+enum class RunStatus { Completed, SolverFailed, BlewUp, OutOfMemory };
+
+//! Whether e reports a failed allocation: std::bad_alloc, or Kokkos' allocation failure (a
+//! std::runtime_error "Kokkos failed to allocate memory ..." as Kokkos raises it here).
+bool isOutOfMemory(const std::exception& e);
+
+//! The first line of e.what() (Kokkos appends a traceback note to its messages).
+std::string firstLine(const std::exception& e);
+
+//! summary.json's name of a status: "completed", "solver failed", "blew up", "out of memory".
+const char* runStatusName(RunStatus status);
+
+//! Collective: the summary.json of a run that failed before it started (its set-up ran out of
+//! memory, say): the case, the status, the failure and the rank count, in directory (created if
+//! absent; rank 0 writes). Throws std::runtime_error, on every rank, if it cannot be written.
+void writeSetupFailureSummary(const std::string& directory, const std::string& caseSource, RunStatus status,
+                              const std::string& failure, const Comm& comm);
 
 //! Totals of a run, as written to summary.json.
 struct RunStatistics {
@@ -62,7 +80,9 @@ class Simulation {
   ~Simulation();
 
   //! Runs to the end time, writing snapshots, probes and summary.json (always, also after a
-  //! failure). Returns how the run ended.
+  //! failure). Returns how the run ended. Output that fails before the first step (the directory,
+  //! the CSV files, the first snapshot: an unwritable or full directory) throws CaseError on every
+  //! rank instead, naming the path and the reason; no step has run and no summary.json is written.
   RunStatus run();
 
   //! Collective: writes the initial particles — snapshot 0 with its XDMF index, and preview.png,

@@ -78,6 +78,28 @@ class GeometryError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+//! What generating the geometry's particles would take, worked out from its shapes alone (in
+//! floating point, without visiting a lattice point), so that a case too large for the machine is
+//! refused before anything is allocated. Non-finite coordinates give infinite figures.
+struct GeometryEstimate {
+  //! An upper estimate of the particles: every segment's band of wall and dummy layers (its length
+  //! plus a square band at each vertex, times the band's depth) and every fluid region's bounding box
+  //! (below its still-water level), over l0^2. On the examples: 1.02 to 1.26 times the particles made.
+  double particles = 0.0;
+  //! The lattice points the generator visits and stores: its layer grid over the box around every
+  //! shape, each shape's own box and each fluid region's bounding box.
+  double latticePoints = 0.0;
+};
+
+GeometryEstimate estimateGeometry(const CaseGeometry& geometry);
+
+//! Throws GeometryError naming the entry's key path, the vertex and its distance when a vertex of a
+//! wall, an obstacle or a fluid region lies further outside the domain than the domain is large
+//! (in x or y): the domain is the tank's interior when there is a tank, else the box around the
+//! walls and obstacles (which then bound only the fluid). Such a vertex is a typing error (a
+//! coordinate in mm, a sign) whose lattice would be many times the case's.
+void checkGeometryExtent(const CaseGeometry& geometry);
+
 //! Checks the geometry and returns its particles (generated once), in global-id order. Throws
 //! GeometryError on degenerate or overlapping geometry: a zero-length segment, a self-intersecting
 //! or folded polyline, a polygon of zero area, overlapping obstacles, a fluid region overlapping
