@@ -1,14 +1,13 @@
 //! \file trimps.cpp
 //! The `trimps` program: parses the command line, reads and validates the case, runs it.
-//! Exit codes: 0 success, 2 bad input (nothing written), 3 failed run (summary.json says why; also when
-//! the set-up ran out of memory, once the output directory is known).
+//! Exit codes: 0 success, 2 bad input (nothing written) or output that failed before the first step, 3 failed
+//! run (summary.json says why; also when the set-up ran out of memory, once the output directory is known).
 #include <Kokkos_Core.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <mpi.h>
 
 #include <filesystem>
 #include <iostream>
-#include <new>
 #include <string>
 #include <vector>
 

@@ -275,14 +275,6 @@ double maxOverRanks(const trimps::Comm& comm, double value) {
   return result;
 }
 
-const char* statusText(trimps::RunStatus s) {
-  switch (s) {
-    case trimps::RunStatus::Completed: return "completed";
-    case trimps::RunStatus::SolverFailed: return "solver failed";
-    default: return "blew up";
-  }
-}
-
 Row runOne(const Options& o, double spacing, const std::string& directory,
            const Teuchos::RCP<const trimps::Comm>& comm) {
   Row row;
@@ -296,7 +288,7 @@ Row runOne(const Options& o, double spacing, const std::string& directory,
   const auto t0 = std::chrono::steady_clock::now();
   trimps::Simulation simulation(damBreakCase(o, spacing, directory), comm, options);
   row.setupSeconds = maxOverRanks(*comm, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  row.status = statusText(simulation.run());
+  row.status = trimps::runStatusName(simulation.run());
   const auto& s = simulation.statistics();
   const auto& p = simulation.phaseTimes();
   row.counts = simulation.particleCounts();

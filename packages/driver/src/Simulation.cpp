@@ -127,8 +127,11 @@ struct RunFiles {
 }  // namespace
 
 bool isOutOfMemory(const std::exception& e) {
+  // By its text as well: agreeOnFailure raises a std::bad_alloc as a std::runtime_error with its message.
+  const std::string text = e.what();
   return dynamic_cast<const std::bad_alloc*>(&e) != nullptr ||
-         std::string(e.what()).find("Kokkos failed to allocate memory") != std::string::npos;
+         text.find("Kokkos failed to allocate memory") != std::string::npos ||
+         text.find("std::bad_alloc") != std::string::npos;
 }
 
 std::string firstLine(const std::exception& e) {
@@ -338,7 +341,10 @@ RunStatus Simulation::run() {
     }
     if (statistics_.status == RunStatus::Completed) statistics_.status = RunStatus::BlewUp;
     if (statistics_.failure.empty() || statistics_.status == RunStatus::BlewUp) statistics_.failure = e.what();
-    if (writer) std::cerr << "trimps: run failed: " << statistics_.failure << "\n";
+    if (writer) {
+      std::cerr << "trimps: run failed: "
+                << (statistics_.status == RunStatus::OutOfMemory ? statistics_.failure : e.what()) << "\n";
+    }
     // Keep the state the run failed in, for a look in ParaView (non-finite values included).
     try {
       writeSnapshot();

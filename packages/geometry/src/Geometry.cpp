@@ -478,6 +478,8 @@ std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& g) {
   if (g.fluids.empty()) {
     fail(g.path, "has no fluid: give at least one entry under fluid (boxes) or fluid polygons");
   }
+  // Before any lattice loop: a vertex beyond any lattice index would make one endless.
+  checkGeometryExtent(g);
   for (const auto& s : g.shapes) {
     if (s.kind != GeometryShape::Kind::Tank) checkPolyline(s.points, s.closed, s.path, l0);
   }

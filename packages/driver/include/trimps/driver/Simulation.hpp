@@ -30,8 +30,9 @@ struct SimulationOptions {
 //! OutOfMemory: an allocation failed (std::bad_alloc, also Kokkos' allocation failure).
 enum class RunStatus { Completed, SolverFailed, BlewUp, OutOfMemory };
 
-//! Whether e reports a failed allocation: std::bad_alloc, or Kokkos' allocation failure (a
-//! std::runtime_error "Kokkos failed to allocate memory ..." as Kokkos raises it here).
+//! Whether e reports a failed allocation: std::bad_alloc, Kokkos' allocation failure (a
+//! std::runtime_error "Kokkos failed to allocate memory ..." as Kokkos raises it here), or either
+//! passed on by agreeOnFailure (a std::runtime_error with its message).
 bool isOutOfMemory(const std::exception& e);
 
 //! The first line of e.what() (Kokkos appends a traceback note to its messages).

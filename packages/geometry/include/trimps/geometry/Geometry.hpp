@@ -103,8 +103,9 @@ void checkGeometryExtent(const CaseGeometry& geometry);
 //! Checks the geometry and returns its particles (generated once), in global-id order. Throws
 //! GeometryError on degenerate or overlapping geometry: a zero-length segment, a self-intersecting
 //! or folded polyline, a polygon of zero area, overlapping obstacles, a fluid region overlapping
-//! another, or a fluid region that holds no fluid particle (behind a wall); also when there is no
-//! wall or no fluid at all.
+//! another, or a fluid region that holds no fluid particle (behind a wall), a vertex far outside
+//! (checkGeometryExtent); also when there is no wall or no fluid at all. It does not bound the
+//! particle count: estimateGeometry first (describeCase does).
 std::vector<SeedParticle> checkAndGenerate(const CaseGeometry& geometry);
 
 //! Every particle of the geometry, in global-id order (see the file comment).
