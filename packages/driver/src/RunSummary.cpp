@@ -11,15 +11,6 @@ namespace trimps {
 
 namespace {
 
-const char* statusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::SolverFailed: return "solver failed";
-    case RunStatus::Interrupted: return "interrupted";
-    default: return "blew up";
-  }
-}
-
 // The scheme's components by their case-file names.
 Json schemeSummary(const Method& m) {
   const char* gradient = m.gradient == GradientModel::MPS    ? "MPS"
@@ -132,6 +123,29 @@ Json wavemakerSummary(const WavemakerSettings& w) {
 
 }  // namespace
 
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::SolverFailed: return "solver failed";
+    case RunStatus::OutOfMemory: return "out of memory";
+    case RunStatus::Interrupted: return "interrupted";
+    default: return "blew up";
+  }
+}
+
+void writeSetupFailureSummary(const std::string& directory, const std::string& caseSource, RunStatus status,
+                              const std::string& failure, const Comm& comm) {
+  agreeOnFailure(comm, [&] {
+    if (comm.getRank() != 0) return;
+    std::filesystem::create_directories(directory);
+    writeJsonFile(directory + "/summary.json", Json{{"case", caseSource},
+                                                    {"status", runStatusName(status)},
+                                                    {"failure", failure},
+                                                    {"ranks", comm.getSize()},
+                                                    {"steps", 0}});
+  });
+}
+
 Json Simulation::checkpointSummary() const {
   Json restarts = Json::array();
   for (const RestartRecord& r : restarts_)
@@ -184,7 +198,7 @@ void Simulation::writeSummary() const {
   const Json summary{{"case", case_.source},
                      {"method", case_.method.name},
                      {"scheme", schemeSummary(case_.method)},
-                     {"status", statusName(s.status)},
+                     {"status", runStatusName(s.status)},
                      {"failure", s.failure},
                      {"ranks", comm_->getSize()},
                      {"distribution", distribution},

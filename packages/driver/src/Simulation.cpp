@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <new>
 #include <sstream>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -54,6 +55,31 @@ double nextOutputTime(double time, double interval, double dt) {
   return next;
 }
 
+// The run directory with its parents; the message names it and the reason.
+void createOutputDirectory(const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw std::runtime_error("cannot create the output directory '" + directory + "': " + error.message());
+  if (!std::filesystem::is_directory(directory)) {
+    throw std::runtime_error("cannot create the output directory '" + directory + "': it is not a directory");
+  }
+}
+
+// Output that fails before the first step (an unwritable or full directory) is the case's fault, not the
+// run's: it is raised as CaseError, which the program reports as bad input. Collective when f is: f raises
+// its errors on every rank (agreeOnFailure, the snapshot writer), so every rank throws the CaseError.
+template <class Function>
+void beforeTheFirstStep(Function&& f) {
+  try {
+    std::forward<Function>(f)();
+  } catch (const CaseError&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (isOutOfMemory(e)) throw;
+    throw CaseError(e.what());
+  }
+}
+
 // The run's CSV files (probes.csv, sensors.csv, steps.csv), all rank 0's: elsewhere they stay empty.
 struct RunFiles {
   std::unique_ptr<ProbeWriter> probes, sensors, steps;
@@ -61,7 +87,7 @@ struct RunFiles {
   //! resume: the files' lengths at a checkpoint (a restarted run), nullptr: new files.
   void open(const std::string& directory, const std::vector<Probe>& probeList, const Sensors& sensorList, bool logSteps,
             const std::map<std::string, std::uint64_t>* resume) {
-    std::filesystem::create_directories(directory);
+    createOutputDirectory(directory);
     auto writer = [&](const std::string& name, const std::vector<std::string>& columns, int flushEvery) {
       const std::string path = directory + "/" + name;
       if (!resume) return std::make_unique<ProbeWriter>(path, columns, flushEvery);
@@ -129,6 +155,19 @@ ParticleSet particleSetOf(const HostParticles& host) {
 }
 
 }  // namespace
+
+bool isOutOfMemory(const std::exception& e) {
+  // By its text as well: agreeOnFailure raises a std::bad_alloc as a std::runtime_error with its message.
+  const std::string text = e.what();
+  return dynamic_cast<const std::bad_alloc*>(&e) != nullptr ||
+         text.find("Kokkos failed to allocate memory") != std::string::npos ||
+         text.find("std::bad_alloc") != std::string::npos;
+}
+
+std::string firstLine(const std::exception& e) {
+  const std::string text = e.what();
+  return text.substr(0, text.find('\n'));
+}
 
 Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options)
     : Simulation(describeCase(caseList, options.caseSource), std::move(comm), options) {}
@@ -340,24 +379,27 @@ RunStatus Simulation::run() {
     stepper_->phaseTimes().output += lastCheckpointWall - t0;
   };
   // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
-  agreeOnFailure(*comm_, [&] {
-    if (writer)
-      files.open(outputDirectory_, case_.probes, sensors_, output.stepLog,
-                 restart ? &restart->state.csvBytes : nullptr);
-  });
   std::ostream& log = options_.progress ? *options_.progress : std::cout;
+  beforeTheFirstStep([&] {
+    // The directory and the CSV files are rank 0's; a failure there is raised on every rank.
+    agreeOnFailure(*comm_, [&] {
+      if (writer)
+        files.open(outputDirectory_, case_.probes, sensors_, output.stepLog,
+                   restart ? &restart->state.csvBytes : nullptr);
+    });
+    snapshots = restart ? std::make_unique<SnapshotWriter>(outputDirectory_, comm_, restart->state.snapshots)
+                        : std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
+  });
   if (restart) {
-    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_, restart->state.snapshots);
     if (writer && !options_.quiet) {
       log << "trimps: restarted from " << restart->path << " at step " << statistics_.steps << ", t = " << time_ << " s"
           << std::endl;
     }
   } else {
-    snapshots = std::make_unique<SnapshotWriter>(outputDirectory_, comm_);
     stepper_->updateNumberDensity();
     if (writer && !options_.quiet && !case_.wavemaker.description.empty())
       log << case_.wavemaker.description << std::endl;
-    writeSnapshot();
+    beforeTheFirstStep(writeSnapshot);
     schedule_.nextSnapshot = output.snapshotInterval > 0.0 ? output.snapshotInterval : end;
     schedule_.nextProbe = output.probeInterval;
     schedule_.nextCheckpoint =
@@ -421,9 +463,19 @@ RunStatus Simulation::run() {
     // A run that has checkpoints ends with one, so that --restart with a later end time extends it.
     if (statistics_.status == RunStatus::Completed && schedule_.checkpointsWritten > 0) writeCheckpointNow();
   } catch (const std::exception& e) {
+    if (isOutOfMemory(e)) {
+      statistics_.status = RunStatus::OutOfMemory;
+      std::ostringstream msg;
+      msg << "out of memory at step " << statistics_.steps + 1 << " (t = " << time_ << " s, " << counts_.total()
+          << " particles): " << firstLine(e);
+      statistics_.failure = msg.str();
+    }
     if (statistics_.status == RunStatus::Completed) statistics_.status = RunStatus::BlewUp;
     if (statistics_.failure.empty() || statistics_.status == RunStatus::BlewUp) statistics_.failure = e.what();
-    if (writer) std::cerr << "trimps: run failed: " << e.what() << "\n";
+    if (writer) {
+      std::cerr << "trimps: run failed: "
+                << (statistics_.status == RunStatus::OutOfMemory ? statistics_.failure : e.what()) << "\n";
+    }
     // Keep the state the run failed in, for a look in ParaView (non-finite values included).
     try {
       writeSnapshot();
@@ -444,11 +496,13 @@ RunStatus Simulation::run() {
 
 std::string Simulation::preview() {
   stepper_->updateNumberDensity();
-  agreeOnFailure(*comm_, [&] {
-    if (comm_->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
+  beforeTheFirstStep([&] {
+    agreeOnFailure(*comm_, [&] {
+      if (comm_->getRank() == 0) createOutputDirectory(outputDirectory_);
+    });
+    SnapshotWriter snapshots(outputDirectory_, comm_);
+    snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
   });
-  SnapshotWriter snapshots(outputDirectory_, comm_);
-  snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
 
   // The probes and pressure sensors are marked on the picture of the particles.
   std::vector<PreviewMarker> markers;

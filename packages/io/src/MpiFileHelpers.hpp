@@ -10,6 +10,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace trimps {
 namespace detail {
@@ -23,14 +24,19 @@ inline MPI_Comm rawCommunicator(const Teuchos::RCP<const Teuchos::Comm<int>>& co
   throw std::invalid_argument("trimps: the communicator is neither a Teuchos::MpiComm nor a Teuchos::SerialComm");
 }
 
+//! The root rank's message on every rank.
+inline std::string broadcastFrom(MPI_Comm comm, int root, std::string message) {
+  unsigned long long length = message.size();
+  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, root, comm);
+  message.resize(static_cast<std::size_t>(length));
+  if (length > 0) MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, root, comm);
+  return message;
+}
+
 //! Rank 0's failure message (empty: it succeeded) on every rank, so that all throw the same error
 //! or none, and none goes on alone into the next collective call.
 inline std::string broadcastFromRoot(MPI_Comm comm, std::string message) {
-  unsigned long long length = message.size();
-  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
-  message.resize(static_cast<std::size_t>(length));
-  if (length > 0) MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, 0, comm);
-  return message;
+  return broadcastFrom(comm, 0, std::move(message));
 }
 
 }  // namespace detail

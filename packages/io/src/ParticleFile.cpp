@@ -13,6 +13,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
@@ -28,7 +29,30 @@ namespace trimps {
 
 namespace {
 
+using detail::broadcastFrom;
 using detail::rawCommunicator;
+namespace fs = std::filesystem;
+
+//! The innermost entry of HDF5's error stack, which names the cause (a write that reached the file
+//! system gives its errno text: "No space left on device"); empty when the stack is empty. Clears
+//! the stack. Its automatic printing is off (writeParticleFile), so this is the one report of it.
+std::string innermostHdf5Error() {
+  std::string message;
+  const H5E_walk2_t innermost = [](unsigned n, const H5E_error2_t* error, void* data) -> herr_t {
+    if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(data) = error->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &message);
+  H5Eclear2(H5E_DEFAULT);
+  // The POSIX driver's text lists every offset and size of the write; its reason is what matters.
+  constexpr std::size_t longest = 300;
+  if (message.size() > longest) message = message.substr(0, longest) + "...";
+  return message;
+}
+
+//! HDF5 prints its whole error stack (dozens of lines a failure) unless told not to; the failures
+//! are reported by the exceptions thrown here, with the stack's innermost cause.
+void silenceHdf5ErrorStack() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 //! The file being written and the ranks writing it.
 struct Collective {
@@ -42,12 +66,16 @@ struct Collective {
   //! others waiting in the next collective HDF5 call. One small all-reduce per call: a snapshot
   //! makes a few dozen, noise next to the writing itself.
   void agree(bool succeeded, const std::string& call) const {
+    const std::string cause = succeeded ? std::string() : innermostHdf5Error();
     const int mine = succeeded ? size : rank;
     int lowestFailing = size;
     MPI_Allreduce(&mine, &lowestFailing, 1, MPI_INT, MPI_MIN, comm);
     if (lowestFailing == size) return;
+    // The cause as the failing rank saw it, on every rank, so that all throw the same message.
+    const std::string reason = broadcastFrom(comm, lowestFailing, cause);
     const std::string where = size > 1 ? " on rank " + std::to_string(lowestFailing) : std::string();
-    throw std::runtime_error("trimps::writeParticleFile: " + call + " failed" + where + " for '" + path + "'");
+    throw std::runtime_error("trimps::writeParticleFile: " + call + " failed" + where + " for '" + path + "'" +
+                             (reason.empty() ? std::string() : ": " + reason));
   }
 };
 
@@ -280,6 +308,7 @@ long long datasetSize(hid_t file, const char* name) {
 
 long long writeParticleFile(const std::string& path, const HostParticles& block, double time,
                             const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const ParticleFileExtras& extras) {
+  silenceHdf5ErrorStack();
   const Collective collective{rawCommunicator(comm), comm->getRank(), comm->getSize(), path};
   const std::vector<int> order = orderByGlobalId(block);
   const RowBlock rows = checkAndPlaceBlocks(block, order, time, collective);
@@ -311,44 +340,65 @@ long long writeParticleFile(const std::string& path, const HostParticles& block,
     if (extras.owner) owner[row] = (*extras.owner)[static_cast<std::size_t>(i)];
   }
 
-  Hdf5Handle file = createFile(collective);
-  {
-    // Collective transfers let MPI-IO merge the ranks' rows into few large writes.
-    Hdf5Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, collective, "H5Pcreate(H5P_DATASET_XFER)");
-    checkStatus(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), collective, "H5Pset_dxpl_mpio");
-    const Hdf5Handle datasetCreation = datasetCreationProperties(collective);
-    const hid_t fileId = file.get(), untimed = datasetCreation.get(), collectiveTransfer = transfer.get();
-    const auto dataset = [&](const char* name, hid_t fileType, hid_t memoryType, const auto& values, hsize_t columns,
-                             const RowBlock& where) {
-      writeDataset(fileId, untimed, collectiveTransfer, collective, name, fileType, memoryType, values, where, columns);
-    };
-    dataset("coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, coordinates, 2, rows);
-    dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, velocity, 2, rows);
-    dataset("pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pressure, 1, rows);
-    dataset("number_density", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, numberDensity, 1, rows);
-    dataset("kind", H5T_STD_I32LE, H5T_NATIVE_INT, kind, 1, rows);
-    dataset("free_surface", H5T_STD_I32LE, H5T_NATIVE_INT, freeSurface, 1, rows);
-    dataset("id", H5T_STD_I64LE, H5T_NATIVE_LLONG, id, 1, rows);
-    // One vertex cell per particle, for the XDMF topology: without explicit connectivity the Xdmf3
-    // readers make no cells, and ParaView then draws nothing.
-    dataset("connectivity", H5T_STD_I32LE, H5T_NATIVE_INT, connectivity, 1, rows);
-    if (extras.owner) dataset("owner", H5T_STD_I32LE, H5T_NATIVE_INT, owner, 1, rows);
-    for (const auto& [name, text] : extras.texts) {
-      // Rank 0 writes the bytes; the others take part in the collective calls with no rows.
-      std::vector<unsigned char> bytes;
-      if (collective.rank == 0) bytes.assign(text.begin(), text.end());
-      RowBlock whole;
-      whole.total = text.size();
-      whole.count = collective.rank == 0 ? text.size() : 0;
-      dataset(name.c_str(), H5T_STD_U8LE, H5T_NATIVE_UCHAR, bytes, 1, whole);
+  bool created = false;  // the file exists, truncated: a failure from then on leaves a partial file
+  try {
+    Hdf5Handle file = createFile(collective);
+    created = true;
+    {
+      // Collective transfers let MPI-IO merge the ranks' rows into few large writes.
+      Hdf5Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, collective, "H5Pcreate(H5P_DATASET_XFER)");
+      checkStatus(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), collective, "H5Pset_dxpl_mpio");
+      const Hdf5Handle datasetCreation = datasetCreationProperties(collective);
+      const hid_t fileId = file.get(), untimed = datasetCreation.get(), collectiveTransfer = transfer.get();
+      const auto dataset = [&](const char* name, hid_t fileType, hid_t memoryType, const auto& values, hsize_t columns,
+                               const RowBlock& where) {
+        writeDataset(fileId, untimed, collectiveTransfer, collective, name, fileType, memoryType, values, where,
+                     columns);
+      };
+      dataset("coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, coordinates, 2, rows);
+      dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, velocity, 2, rows);
+      dataset("pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pressure, 1, rows);
+      dataset("number_density", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, numberDensity, 1, rows);
+      dataset("kind", H5T_STD_I32LE, H5T_NATIVE_INT, kind, 1, rows);
+      dataset("free_surface", H5T_STD_I32LE, H5T_NATIVE_INT, freeSurface, 1, rows);
+      dataset("id", H5T_STD_I64LE, H5T_NATIVE_LLONG, id, 1, rows);
+      // One vertex cell per particle, for the XDMF topology: without explicit connectivity the Xdmf3
+      // readers make no cells, and ParaView then draws nothing.
+      dataset("connectivity", H5T_STD_I32LE, H5T_NATIVE_INT, connectivity, 1, rows);
+      if (extras.owner) dataset("owner", H5T_STD_I32LE, H5T_NATIVE_INT, owner, 1, rows);
+      for (const auto& [name, text] : extras.texts) {
+        // Rank 0 writes the bytes; the others take part in the collective calls with no rows.
+        std::vector<unsigned char> bytes;
+        if (collective.rank == 0) bytes.assign(text.begin(), text.end());
+        RowBlock whole;
+        whole.total = text.size();
+        whole.count = collective.rank == 0 ? text.size() : 0;
+        dataset(name.c_str(), H5T_STD_U8LE, H5T_NATIVE_UCHAR, bytes, 1, whole);
+      }
+      writeTimeAttribute(fileId, collective, time);
     }
-    writeTimeAttribute(fileId, collective, time);
+    file.close(collective, "H5Fclose");
+  } catch (...) {
+    if (!created) throw;
+    // A partial file would read as complete (a full disk cuts it anywhere). The handles are closed
+    // by now, on every rank alike: the failure was agreed collectively.
+    std::error_code ignored;
+    if (collective.rank == 0) fs::remove(collective.path, ignored);
+    try {
+      throw;
+    } catch (const std::runtime_error& error) {
+      // MPI-IO reports a failed write without its errno: the free space tells a full disk.
+      const fs::space_info space = fs::space(fs::path(collective.path).parent_path(), ignored);
+      if (ignored) throw;
+      throw std::runtime_error(std::string(error.what()) + " (" + std::to_string(space.available) +
+                               " bytes free on its file system)");
+    }
   }
-  file.close(collective, "H5Fclose");
   return static_cast<long long>(rows.total);
 }
 
 ParticleFileContents readParticleFile(const std::string& path, const std::vector<std::string>& textNames) {
+  silenceHdf5ErrorStack();
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("trimps::readParticleFile: cannot open '" + path + "'");
   ParticleFileContents contents;

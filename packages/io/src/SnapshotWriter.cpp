@@ -90,6 +90,8 @@ void writeIndexFile(const std::string& xdmfPath, const std::string& gridElements
     out << xml;
     out.close();
     if (!out) {
+      std::error_code ignored;
+      fs::remove(temporaryPath, ignored);
       throw std::runtime_error("trimps::SnapshotWriter: cannot write '" + temporaryPath + "'");
     }
   }

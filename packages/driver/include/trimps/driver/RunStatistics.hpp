@@ -7,8 +7,9 @@
 namespace trimps {
 
 //! How a run ended. The program maps Completed to exit 0, Interrupted (stopped on request, with a
-//! checkpoint to restart from) to exit 4 and everything else to exit 3.
-enum class RunStatus { Completed, SolverFailed, BlewUp, Interrupted };
+//! checkpoint to restart from) to exit 4 and everything else to exit 3. OutOfMemory: an allocation
+//! failed (std::bad_alloc, also Kokkos' allocation failure).
+enum class RunStatus { Completed, SolverFailed, BlewUp, OutOfMemory, Interrupted };
 
 //! Totals of a run, as written to summary.json.
 struct RunStatistics {
