@@ -10,7 +10,7 @@ stopped and restarted with one that never stopped:
                        cut back to the checkpoint and continued, so probes.csv, sensors.csv,
                        steps.csv, particles.xdmf and every snapshot are byte-identical to the
                        uninterrupted run's.
-  sigterm_and_restart  SIGTERM to mpirun (or to trimps on one rank): exit code 4, summary.json with
+  sigterm_and_restart  SIGTERM to trimps (on 2 ranks: to each rank): exit code 4, summary.json with
                        status interrupted and the restart command, every CSV row up to the stop on
                        disk; then --restart: byte-identical as above.
   other_rank_count     a checkpoint of a 1-rank run restarted on 2 ranks: the same answer within
@@ -160,6 +160,9 @@ def kill_and_restart(runner, ranks):
     compare_byte_for_byte(reference, directory)
     restarts = summary(directory)["checkpoints"]["restarts"]
     check(len(restarts) == 1 and restarts[0]["step"] == newest, "summary.json restarts: %r" % restarts)
+    # The newest two are kept (the last one at the end of the run), and no temporary file is left.
+    left = os.listdir(os.path.join(directory, "checkpoints"))
+    check(len(checkpoints(directory)) == 2 and len(left) == 2, "checkpoints left: %s" % left)
 
 
 def sigterm_and_restart(runner, ranks):
@@ -168,13 +171,17 @@ def sigterm_and_restart(runner, ranks):
     process = runner.start([runner.case, "--output", name, "--quiet"], ranks)
     directory = runner.path(name)
     wait_until(lambda: steps_in_log(directory) >= 30, process, 300, "30 logged steps")
-    # As a user's kill or Ctrl-C does: to trimps itself, or to mpirun, which forwards it to the ranks.
-    process.send_signal(signal.SIGTERM)
+    # To trimps itself, as a user's kill does, or on 2 ranks to every rank, as a batch system does (a
+    # signal to mpirun is forwarded, but Open MPI kills the ranks a second later).
+    if ranks == 1:
+        process.send_signal(signal.SIGTERM)
+    else:
+        children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
+        check(len(children) == ranks, "mpirun's children: %s" % children)
+        for child in children:
+            os.kill(int(child), signal.SIGTERM)
     out, err = process.communicate(timeout=120)
-    # The ranks exit 4; mpirun, itself signalled, exits 1 (Open MPI) whatever its ranks returned.
-    expected = 4 if ranks == 1 else 1
-    check(process.returncode == expected, "exit %d after SIGTERM, expected %d\n%s\n%s" % (process.returncode,
-                                                                                          expected, out, err))
+    check(process.returncode == 4, "exit %d after SIGTERM, expected 4\n%s\n%s" % (process.returncode, out, err))
     s = summary(directory)
     check(s["status"] == "interrupted", "summary.json status %r" % s["status"])
     command = s["checkpoints"].get("restart command", "")

@@ -168,3 +168,62 @@ TEST_F(ProbeWriterTest, FlushesEveryNRowsAndOnDestruction) {
 }
 
 }  // namespace
+
+namespace {
+
+// A restarted run continues a CSV file: cut back to the length it had at the checkpoint, rows after
+// it gone, new rows appended, the header written once.
+TEST_F(ProbeWriterTest, ResumeCutsBackToTheCheckpointedLengthAndAppends) {
+  std::uint64_t atCheckpoint = 0;
+  {
+    trimps::ProbeWriter writer(csvPath(), {"a", "b"});
+    writer.record(0.5, {1.0, 2.0});
+    atCheckpoint = writer.size();
+    writer.record(0.75, {3.0, 4.0});  // written after the checkpoint: must go
+    writer.record(1.0, {5.0, 6.0});
+    EXPECT_EQ(writer.size(), fs::file_size(csvPath()));
+  }
+  {
+    trimps::ProbeWriter resumed(csvPath(), {"a", "b"}, 1, atCheckpoint);
+    EXPECT_EQ(resumed.size(), atCheckpoint);
+    resumed.record(0.75, {7.0, 8.0});
+  }
+  const std::vector<std::string> lines = readLines(csvPath());
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "time,a,b");
+  EXPECT_EQ(lines[1], "0.5,1,2");
+  EXPECT_EQ(lines[2], "0.75,7,8");
+}
+
+TEST_F(ProbeWriterTest, ResumeRefusesAnotherHeaderOrAShorterFile) {
+  std::uint64_t length = 0;
+  {
+    trimps::ProbeWriter writer(csvPath(), {"a", "b"});
+    writer.record(0.1, {1.0, 2.0});
+    length = writer.size();
+  }
+  const std::string otherHeader = errorMessageOf([&] {
+    trimps::ProbeWriter resumed(csvPath(), {"a", "c"}, 1, length);
+  });
+  EXPECT_NE(otherHeader.find("header"), std::string::npos) << otherHeader;
+  const std::string longer = errorMessageOf([&] { trimps::ProbeWriter resumed(csvPath(), {"a", "b"}, 1, length + 1); });
+  EXPECT_NE(longer.find("cannot continue"), std::string::npos) << longer;
+  const std::string missing = errorMessageOf([&] {
+    trimps::ProbeWriter resumed(csvPath() + ".none", {"a", "b"}, 1, length);
+  });
+  EXPECT_NE(missing.find("cannot open"), std::string::npos) << missing;
+  EXPECT_EQ(readLines(csvPath()).size(), 2u) << "a refused resume must leave the file as it was";
+}
+
+// Rows reach the file within a few seconds even when flushEvery is large (steps.csv's 100): a run
+// killed at step 51 must not leave only the header.
+TEST_F(ProbeWriterTest, RowsAreFlushedAfterTwoSecondsWhateverFlushEvery) {
+  trimps::ProbeWriter writer(csvPath(), {"a"}, 1000);
+  writer.record(0.1, {1.0});
+  EXPECT_EQ(readLines(csvPath()).size(), 1u) << "the first row should wait for the flush";
+  sleep(2);
+  writer.record(0.2, {2.0});
+  EXPECT_EQ(readLines(csvPath()).size(), 3u) << "rows older than 2 s were not flushed";
+}
+
+}  // namespace

@@ -23,6 +23,7 @@
 #include <Teuchos_DefaultComm.hpp>
 
 #include "SnapshotFileReader.hpp"
+#include "trimps/io/ParticleFile.hpp"
 #include "trimps/io/SnapshotWriter.hpp"
 #include "trimps/particles/ParticleSet.hpp"
 
@@ -297,6 +298,75 @@ TEST_F(SnapshotWriterTest, FullDiskLeavesNoPartialFileAndPrintsNoHdf5Stack) {
   EXPECT_FALSE(fs::exists(writer.snapshotPath(1))) << "the partial snapshot was left";
   EXPECT_TRUE(fs::exists(writer.snapshotPath(0)));
   EXPECT_EQ(writer.snapshotCount(), 1);
+}
+
+// A checkpoint's file: the snapshot's datasets plus the owner of each particle and byte strings,
+// all read back exactly whatever order the block was given in.
+TEST_F(SnapshotWriterTest, ParticleFileKeepsOwnersAndTextsExactly) {
+  fs::create_directories(directory_);
+  const trimps::HostParticles p = makeParticles(7, 1);
+  std::vector<int> owner(7);
+  for (int i = 0; i < 7; ++i) owner[i] = static_cast<int>(p.globalId(i) / 10 % 4);
+  trimps::ParticleFileExtras extras;
+  extras.owner = &owner;
+  const std::string state = "{\"time\": 0.25, \"nan\": \"nan\"}";
+  const std::string caseText = "trimps:  # \xc3\x89tude de la plage\n  method: MPS\n";
+  extras.texts = {{"state", state}, {"case", caseText}, {"empty", ""}};
+  const std::string path = (directory_ / "checkpoint.h5").string();
+  EXPECT_EQ(trimps::writeParticleFile(path, p, 0.25, comm(), extras), 7);
+
+  const trimps::ParticleFileContents back = trimps::readParticleFile(path, {"state", "case", "empty", "absent"});
+  EXPECT_EQ(bitsOf(back.time), bitsOf(0.25));
+  EXPECT_EQ(back.texts.at("state"), state);
+  EXPECT_EQ(back.texts.at("case"), caseText);
+  EXPECT_EQ(back.texts.at("empty"), "");
+  EXPECT_EQ(back.texts.count("absent"), 0u);
+  ASSERT_EQ(back.particles.size(), 7);
+  ASSERT_EQ(back.owner.size(), 7u);
+  const std::vector<int> rows = rowsById(p);
+  for (int row = 0; row < 7; ++row) {
+    const int i = rows[row];
+    EXPECT_EQ(back.particles.globalId(row), p.globalId(i));
+    EXPECT_EQ(back.owner[row], owner[i]);
+    EXPECT_EQ(bitsOf(back.particles.position(row, 0)), bitsOf(p.position(i, 0)));
+    EXPECT_EQ(bitsOf(back.particles.position(row, 1)), bitsOf(p.position(i, 1)));
+    EXPECT_EQ(bitsOf(back.particles.velocity(row, 0)), bitsOf(p.velocity(i, 0)));
+    EXPECT_EQ(bitsOf(back.particles.velocity(row, 1)), bitsOf(p.velocity(i, 1)));
+    EXPECT_EQ(bitsOf(back.particles.pressure(row)), bitsOf(p.pressure(i)));
+    EXPECT_EQ(bitsOf(back.particles.numberDensity(row)), bitsOf(p.numberDensity(i)));
+    EXPECT_EQ(back.particles.kind(row), p.kind(i));
+    EXPECT_EQ(back.particles.freeSurface(row), p.freeSurface(i));
+  }
+  EXPECT_THROW(trimps::readParticleFile((directory_ / "none.h5").string()), std::runtime_error);
+}
+
+// A restarted run's writer continues the series: the snapshots written after the checkpoint go, and
+// the index and the next files are those of a writer that never stopped.
+TEST_F(SnapshotWriterTest, ResumedSeriesMatchesAnUninterruptedOne) {
+  const fs::path straight = directory_ / "straight", resumed = directory_ / "resumed";
+  {
+    trimps::SnapshotWriter writer(straight.string(), comm());
+    for (int k = 0; k < 3; ++k) writer.write(makeParticles(4, k), 0.1 * k);
+  }
+  trimps::SnapshotSeries atCheckpoint;
+  {
+    trimps::SnapshotWriter writer(resumed.string(), comm());
+    for (int k = 0; k < 2; ++k) writer.write(makeParticles(4, k), 0.1 * k);
+    atCheckpoint = writer.series();
+    writer.write(makeParticles(4, 7), 0.15);  // after the checkpoint: lost with the run
+    writer.write(makeParticles(4, 8), 0.18);
+  }
+  EXPECT_EQ(atCheckpoint.count, 2);
+  trimps::SnapshotWriter writer(resumed.string(), comm(), atCheckpoint);
+  EXPECT_FALSE(fs::exists(writer.snapshotPath(2))) << "a snapshot from after the checkpoint was left";
+  EXPECT_FALSE(fs::exists(writer.snapshotPath(3))) << "a snapshot from after the checkpoint was left";
+  writer.write(makeParticles(4, 2), 0.2);
+  EXPECT_EQ(writer.snapshotCount(), 3);
+  EXPECT_EQ(readText(writer.xdmfPath()), readText(straight / "particles.xdmf"));
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "snapshots/snapshot_00000" + std::to_string(k) + ".h5";
+    EXPECT_EQ(readText(resumed / name), readText(straight / name)) << name;
+  }
 }
 
 }  // namespace
