@@ -80,8 +80,8 @@ set_tests_properties(case_reference_matches_schema PROPERTIES LABELS "cli")
 # Checkpoints, restarts and signals (restart_tests.py): a run stopped by SIGKILL or SIGTERM and
 # restarted gives byte-identical CSV files, XDMF index and snapshots to the run that never stopped,
 # on 1 and 2 ranks; on another rank count it agrees within the solver tolerance.
-foreach(check kill_and_restart_np1 sigterm_and_restart_np1 extend second_signal bad_restart kill_and_restart_np2
-              sigterm_and_restart_np2 other_rank_count)
+foreach(check kill_and_restart_np1 sigterm_and_restart_np1 extend wall_clock second_signal bad_restart
+              kill_and_restart_np2 sigterm_and_restart_np2 other_rank_count)
   add_test(NAME restart_${check}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/restart_tests.py $<TARGET_FILE:trimps>
             ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart_${check} ${check}

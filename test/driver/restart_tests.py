@@ -18,6 +18,7 @@ stopped and restarted with one that never stopped:
                        tolerances for this case, 1e-5 of the largest pressure).
   extend               a completed run restarted with a later time/end: one row per step, no
                        duplicate, the time increasing, the whole run's step count in summary.json.
+  wall_clock           checkpoints by the wall clock leave the run byte-identical to one without.
   second_signal        a second SIGINT ends the run at once (exit 130), without a checkpoint.
   bad_restart          --restart of a directory without checkpoints, or with --output: exit 2.
 
@@ -236,6 +237,19 @@ def extend(runner):
     print("extended from 0.1 to 0.15 s: %d steps, one row each" % len(steps))
 
 
+def wall_clock(runner):
+    # Checkpoints by wall clock (every 0.12 s here) fall due at steps that depend on the machine's
+    # speed; deferred to rebuild steps, they must not change the run at all.
+    reference = uninterrupted(runner, 1)
+    name = "by_wall_clock"
+    result = runner.run([runner.case, "--output", name, "--quiet", "--set", "output/checkpoint wall minutes=0.002"])
+    check(result.returncode == 0, "exit %d\n%s" % (result.returncode, result.stderr))
+    written = summary(runner.path(name))["checkpoints"]["written"]
+    check(written >= 2, "%d checkpoints written by the wall clock" % written)
+    compare_byte_for_byte(reference, runner.path(name))
+    print("%d checkpoints by the wall clock, the run unchanged" % written)
+
+
 def second_signal(runner):
     # One hierarchy for the whole run: the first signal's checkpoint then waits, and the second one
     # arrives while it does.
@@ -277,6 +291,7 @@ def main():
         "other_rank_count": lambda: other_rank_count(runner),
         "extend": lambda: extend(runner),
         "second_signal": lambda: second_signal(runner),
+        "wall_clock": lambda: wall_clock(runner),
         "bad_restart": lambda: bad_restart(runner),
     }
     if name not in checks:
