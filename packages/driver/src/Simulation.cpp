@@ -92,7 +92,9 @@ struct RunFiles {
       const std::string path = directory + "/" + name;
       if (!resume) return std::make_unique<ProbeWriter>(path, columns, flushEvery);
       const auto length = resume->find(name);
-      if (length == resume->end()) throw std::runtime_error("the checkpoint has no length for " + path);
+      if (length == resume->end()) {
+        throw std::runtime_error(path + " was not written before the checkpoint: a restart cannot add it");
+      }
       return std::make_unique<ProbeWriter>(path, columns, flushEvery, length->second);
     };
     std::vector<std::string> names;
@@ -215,6 +217,8 @@ void Simulation::restoreRunState(const RunState& state) {
   schedule_ = state.schedule;
   restarts_ = state.restarts;
   restarts_.push_back(RestartRecord{state.statistics.steps, state.time, comm_->getSize()});
+  startTime_ = state.time;
+  lastCheckpoint_ = options_.restart->path;
   const int rank = comm_->getRank();
   if (state.ranks == comm_->getSize()) {
     distributed_->addCommunicationVolume(state.volumes.at(rank));
@@ -339,7 +343,9 @@ void Simulation::printProgress(const StepReport& report, double wallElapsed, boo
   if (!force && wallElapsed - lastProgressWall_ < case_.output.progressInterval) return;
   lastProgressWall_ = wallElapsed;
   const double end = case_.time.end;
-  const double eta = time_ > 0.0 ? wallElapsed * (end - time_) / time_ : NAN;
+  // From this process's own pace: a restarted run's earlier part ran elsewhere and at another time.
+  const double done = time_ - startTime_;
+  const double eta = done > 0.0 ? wallElapsed * (end - time_) / done : NAN;
   char line[256];
   std::snprintf(line, sizeof(line),
                 "step %7lld  t %.4f / %.4f s  dt %.2e s  PPE %3d it (res %.1e)  surface %6d  particles %lld  "

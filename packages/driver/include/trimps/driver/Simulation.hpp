@@ -133,6 +133,7 @@ class Simulation {
   std::vector<RestartRecord> restarts_;  //!< earlier starts from checkpoints, this one included
   std::string lastCheckpoint_;           //!< the newest checkpoint's path (empty: none yet)
   double lastProgressWall_ = -1.0e300;
+  double startTime_ = 0.0;  //!< the simulated time this process started from (a restart's checkpoint)
 };
 
 }  // namespace trimps
