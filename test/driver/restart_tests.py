@@ -101,9 +101,37 @@ def wait_until(condition, process, timeout, what):
             out, err = process.communicate()
             fail("the run ended (exit %s) before %s\n%s\n%s" % (process.returncode, what, out, err))
         if time.time() > deadline:
-            os.killpg(process.pid, signal.SIGKILL)
+            kill_job(process)
             fail("timed out waiting for " + what)
         time.sleep(0.05)
+
+
+def children_of(pid):
+    listing = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
+    return [int(child) for child in listing]
+
+
+def kill_job(process):
+    """SIGKILL to the run and every rank. Open MPI's mpirun puts its ranks in process groups of their
+    own, so killing its group would leave them running (and writing) beside the restarted run."""
+    ranks = children_of(process.pid)
+    for child in ranks:
+        os.kill(child, signal.SIGKILL)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.communicate()
+    deadline = time.time() + 30
+    while any(alive(child) for child in ranks):
+        check(time.time() < deadline, "the ranks outlived SIGKILL")
+        time.sleep(0.05)
+
+
+def alive(pid):
+    try:
+        with open("/proc/%d/status" % pid) as f:
+            state = [line.split()[1] for line in f if line.startswith("State:")]
+    except OSError:
+        return False
+    return bool(state) and state[0] != "Z"
 
 
 def summary(directory):
@@ -152,8 +180,7 @@ def kill_and_restart(runner, ranks):
     first = int(checkpoints(directory)[0][len("checkpoint_"):-3])
     # Past the checkpoint, so that rows and snapshots written after it have to go again.
     wait_until(lambda: steps_in_log(directory) > first + 20, process, 300, "rows past the checkpoint")
-    os.killpg(process.pid, signal.SIGKILL)
-    process.communicate()
+    kill_job(process)
     newest = int(checkpoints(directory)[-1][len("checkpoint_"):-3])
     print("killed at %d logged steps; newest checkpoint at step %d" % (steps_in_log(directory), newest))
     check(first >= 33, "first checkpoint at step %d, before it was due (step 33)" % first)
@@ -177,10 +204,10 @@ def sigterm_and_restart(runner, ranks):
     if ranks == 1:
         process.send_signal(signal.SIGTERM)
     else:
-        children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
+        children = children_of(process.pid)
         check(len(children) == ranks, "mpirun's children: %s" % children)
         for child in children:
-            os.kill(int(child), signal.SIGTERM)
+            os.kill(child, signal.SIGTERM)
     out, err = process.communicate(timeout=120)
     check(process.returncode == 4, "exit %d after SIGTERM, expected 4\n%s\n%s" % (process.returncode, out, err))
     s = summary(directory)
@@ -200,8 +227,7 @@ def other_rank_count(runner):
     name = "one_then_two"
     process = runner.start([runner.case, "--output", name] + CHECKPOINT_ARGS, 1)
     wait_until(lambda: checkpoints(runner.path(name)), process, 300, "the first checkpoint")
-    os.killpg(process.pid, signal.SIGKILL)
-    process.communicate()
+    kill_job(process)
     restart(runner, name, 2)
 
     def rows(directory, file):
