@@ -112,5 +112,5 @@ trimps_add_layer(measurement
   SOURCES measurement/src/Probes.cpp measurement/src/Sensors.cpp
   DEPENDS case distribution)
 trimps_add_layer(driver
-  SOURCES driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp
+  SOURCES driver/src/TimeStepper.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp driver/src/RunDirectory.cpp
   DEPENDS case measurement solver io)

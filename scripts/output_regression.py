@@ -14,6 +14,7 @@ binary, input and rank count, so any difference is the change's."""
 import filecmp
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -48,6 +49,8 @@ def run(binary, directory):
     os.makedirs(directory, exist_ok=True)
     for name, (case, options, ranks) in RUNS.items():
         command = (MPIRUN if ranks > 1 else []) + [os.path.abspath(binary), os.path.join(EXAMPLES, case)]
+        # A fresh folder per run instead of --overwrite, which a binary from before that option refuses.
+        shutil.rmtree(os.path.join(directory, name), ignore_errors=True)
         command += options + ["--output", os.path.join(directory, name), "--quiet"]
         with open(os.path.join(directory, name + ".log"), "w") as log:
             code = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT)

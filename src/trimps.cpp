@@ -12,6 +12,7 @@
 
 #include "trimps/case/CaseError.hpp"
 #include "trimps/case/CaseSchema.hpp"
+#include "trimps/driver/RunDirectory.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {
@@ -21,7 +22,7 @@ constexpr int exitUsage = 2;
 constexpr int exitRunFailed = 3;
 
 const char* usage =
-    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview]\n"
+    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview] [--overwrite]\n"
     "       trimps --describe-case     print the case-file reference (Markdown)\n"
     "       trimps --help\n"
     "\n"
@@ -30,8 +31,10 @@ const char* usage =
     "--set time/end=0.5 --set solver/Belos/Maximum\\ Iterations=200.\n"
     "Writes DIR (default: the case's output/directory): particles.xdmf + snapshots/*.h5\n"
     "(open the .xdmf in ParaView), probes.csv and summary.json.\n"
-    "--preview writes only the initial particles (snapshot 0 and preview.png, coloured by kind)\n"
-    "and exits: check a case before running it.\n"
+    "A run into a directory holding another run's files is refused: --overwrite removes those\n"
+    "files first (only the files TriMPS writes; the directory and any other file stay).\n"
+    "--preview writes only the initial particles (preview.h5 + preview.xdmf, and preview.png,\n"
+    "coloured by kind) and exits: check a case before running it. It touches no run's files.\n"
     "Exit codes: 0 success, 2 bad input (nothing written), 3 failed run.\n"
     "In parallel: mpirun -np N trimps CASE.yaml\n";
 
@@ -43,6 +46,7 @@ struct CommandLine {
   bool help = false;
   bool describe = false;
   bool preview = false;
+  bool overwrite = false;  //!< replace another run's files in the output directory
 };
 
 CommandLine parse(int argc, char** argv) {
@@ -57,6 +61,7 @@ CommandLine parse(int argc, char** argv) {
     else if (arg == "--describe-case") c.describe = true;
     else if (arg == "--quiet") c.quiet = true;
     else if (arg == "--preview") c.preview = true;
+    else if (arg == "--overwrite") c.overwrite = true;
     else if (arg == "--output" || arg == "-o") c.outputDirectory = value(arg);
     else if (arg == "--set") c.overrides.push_back(value(arg));
     else if (arg.rfind("--", 0) == 0) throw trimps::CaseError("unknown option " + arg);
@@ -90,6 +95,10 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
     options.outputDirectory = command.outputDirectory;
     options.quiet = command.quiet;
     simulation = std::make_unique<trimps::Simulation>(caseList, comm, options);
+    if (!command.preview) {
+      const auto mode = command.overwrite ? trimps::RunDirectoryMode::Overwrite : trimps::RunDirectoryMode::Fresh;
+      trimps::prepareRunDirectory(simulation->outputDirectory(), mode, *comm);
+    }
   } catch (const trimps::CaseError& e) {
     if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
     return exitUsage;

@@ -29,7 +29,7 @@ for method in MPS CMPS CMPS-HS enhanced; do
     echo "=== $method, l0 = a/$n = $spacing m, dt cap $dt s"
     start=$SECONDS
     "${launcher[@]}" "$trimps" "$here/martin_moyce.yaml" --set "method=$method" --set "particles/spacing=$spacing" \
-      --set "time/dt=$dt" --output "$root/$method/a$n" --quiet "$@"
+      --set "time/dt=$dt" --output "$root/$method/a$n" --overwrite --quiet "$@"
     echo "$method a/$n: $((SECONDS - start)) s wall"
     runs+=("$root/$method/a$n")
   done

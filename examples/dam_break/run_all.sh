@@ -18,7 +18,8 @@ source "$here/../mpi_launcher.sh"
 for method in MPS CMPS CMPS-HS enhanced; do
   echo "=== $method"
   start=$SECONDS
-  "${launcher[@]}" "$trimps" "$here/martin_moyce.yaml" --set "method=$method" --output "$root/$method" --quiet "$@"
+  "${launcher[@]}" "$trimps" "$here/martin_moyce.yaml" --set "method=$method" --output "$root/$method" \
+    --overwrite --quiet "$@"
   echo "$method: $((SECONDS - start)) s wall"
 done
 # a and the wall position are the case file's: column width 0.05715 m against x min = 0.

@@ -35,7 +35,8 @@ for n in "${resolutions[@]}"; do
   for method in "${methods[@]}"; do
     echo "=== $method, H/$n"
     start=$SECONDS
-    "${launcher[@]}" "$trimps" "$here/buchner.yaml" --set "method=$method" --output "$root/H$n/$method" --quiet \
+    "${launcher[@]}" "$trimps" "$here/buchner.yaml" --set "method=$method" --output "$root/H$n/$method" \
+      --overwrite --quiet \
       --set "particles/spacing=$spacing" --set "geometry/tank/x max=$wall" \
       --set "pressure sensors/P1/x=$wall" --set "pressure sensors/P2/x=$wall" \
       --set "pressure sensors/P1/radius=$spacing" --set "pressure sensors/P2/radius=$spacing" "${extra[@]}"

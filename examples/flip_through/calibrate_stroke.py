@@ -87,7 +87,7 @@ def main():
     rows = []
     for it in range(args.iterations + 1):
         run = os.path.join(args.output, f"iteration_{it}")
-        cmd = shlex.split(args.launcher) + [args.trimps, args.case, "--quiet", "--output", run,
+        cmd = shlex.split(args.launcher) + [args.trimps, args.case, "--quiet", "--output", run, "--overwrite",
                                             "--set", f"time/end={args.waves[1]}",
                                             "--set", "time/fine window/enabled=false",
                                             "--set", f"wavemaker/stroke={stroke}"] + extra

@@ -32,7 +32,8 @@ for method in "${methods[@]}"; do
   start=$SECONDS
   method_options=()
   [[ $method == CMPS ]] && method_options=("${cmps_options[@]}")
-  "${launcher[@]}" "$trimps" "$here/flip_through.yaml" --set "method=$method" --output "$root/$method" --quiet \
+  "${launcher[@]}" "$trimps" "$here/flip_through.yaml" --set "method=$method" --output "$root/$method" \
+    --overwrite --quiet \
     "${options[@]}" "${method_options[@]}" "$@"
   echo "$method: $((SECONDS - start)) s wall"
   runs+=("$root/$method")

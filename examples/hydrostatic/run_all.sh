@@ -13,6 +13,6 @@ trimps=$build/src/trimps
 source "$here/../mpi_launcher.sh"
 for method in MPS CMPS CMPS-HS enhanced; do
   echo "=== $method"
-  "${launcher[@]}" "$trimps" "$here/hydrostatic.yaml" --set "method=$method" --output "$root/$method" "$@"
+  "${launcher[@]}" "$trimps" "$here/hydrostatic.yaml" --set "method=$method" --output "$root/$method" --overwrite "$@"
 done
 /usr/bin/python3 "$here/plot_fig2.py" "$root"

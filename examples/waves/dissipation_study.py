@@ -89,7 +89,7 @@ def centre_of_mass_rise(run):
 def run_one(trimps, root, name, spacing, reuse, report=False):
     method, overrides = VARIANTS[name]
     directory = os.path.join(root, f"{name.replace(' ', '_').replace('/', '')}_{spacing * 1000:g}mm")
-    command = [trimps, CASE, "--quiet", "--output", directory, "--set", f"method={method}",
+    command = [trimps, CASE, "--quiet", "--output", directory, "--overwrite", "--set", f"method={method}",
                "--set", f"particles/spacing={spacing}"]
     for o in overrides:
         command += ["--set", o]

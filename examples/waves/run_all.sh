@@ -21,7 +21,8 @@ source "$here/../mpi_launcher.sh"
 for case in "${cases[@]}"; do
   for method in MPS CMPS CMPS-HS enhanced; do
     echo "=== $case, $method"
-    "${launcher[@]}" "$trimps" "$here/$case.yaml" --set "method=$method" --output "$root/$case/$method" --quiet "$@"
+    "${launcher[@]}" "$trimps" "$here/$case.yaml" --set "method=$method" --output "$root/$case/$method" \
+      --overwrite --quiet "$@"
   done
 done
 /usr/bin/python3 "$here/plot_waves.py" "$root"

@@ -58,7 +58,8 @@ def run_case(launcher, trimps, case, work, method, extra=()):
     """Runs trimps on CASE with METHOD and the extra options into WORK/METHOD (launcher: an mpiexec
     prefix, or []) and returns that run directory; raises on a failed run."""
     run = os.path.join(work, method)
-    command = list(launcher) + [trimps, case, "--quiet", "--output", run, "--set", f"method={method}"] + list(extra)
+    command = list(launcher) + [trimps, case, "--quiet", "--output", run, "--overwrite", "--set", f"method={method}"]
+    command += list(extra)
     print("running:", " ".join(shlex.quote(c) for c in command), flush=True)
     subprocess.run(command, check=True)
     return run

@@ -8,7 +8,8 @@ kept and named when it fails) and looks at the exit code, stderr and the files l
   bad input   exit 2, "trimps: error: ..." on stderr naming the file, the key path and the valid
               choices, and nothing written: the directory is left exactly as it was, so neither
               the --output directory nor the case's output/directory exists.
-  valid run   exit 0, summary.json / probes.csv / particles.xdmf / snapshots/*.h5.
+  valid run   exit 0, summary.json / probes.csv / particles.xdmf / snapshots/*.h5; a second run into
+              the same directory is bad input unless --overwrite is given.
   failed run  exit 3, summary.json says why.
 
 Usage:
@@ -752,6 +753,85 @@ def integer_for_real_solver_key(ctx):
     check(load_summary(ctx, CASE_OUTPUT).get("status") == "completed", "status is not 'completed'")
 
 
+# --- run directories -------------------------------------------------------------------------------
+
+PREVIEW_FILES = ("preview.png", "preview.h5", "preview.xdmf")
+
+
+def file_contents(directory):
+    """Every file below directory (relative path -> bytes)."""
+    contents = {}
+    for name in listing(directory):
+        path = os.path.join(directory, name)
+        if os.path.isfile(path):
+            with open(path, "rb") as f:
+                contents[name] = f.read()
+    return contents
+
+
+def run_into_used_directory(ctx):
+    # A run into a directory holding only a preview and a user's file is a fresh run; a second run
+    # there is refused before it writes anything, naming the directory and the ways out.
+    ctx.trimps(hydrostatic_args(ctx) + ["--output", "run", "--preview"])
+    with open(ctx.path("run", "notes.txt"), "w") as f:
+        f.write("my notes\n")
+    first = ctx.trimps(hydrostatic_args(ctx) + ["--output", "run", "--quiet"])
+    check(first.returncode == 0, f"the first run: exit code {first.returncode}, expected 0")
+    before = file_contents(ctx.path("run"))
+    second = ctx.trimps(hydrostatic_args(ctx, "time/end=0.001") + ["--output", "run", "--quiet"])
+    check(second.returncode == 2, f"the second run: exit code {second.returncode}, expected 2 (bad input)")
+    check("trimps: error:" in second.stderr, "stderr has no 'trimps: error:' line")
+    check("'run'" in second.stderr, "the message does not name the directory 'run'")
+    for option in ("--overwrite", "--restart", "--output"):
+        check(option in second.stderr, f"the message does not mention {option}")
+    check(second.stdout.strip() == "", f"unexpected stdout: {second.stdout.strip()[:300]!r}")
+    after = file_contents(ctx.path("run"))
+    check(sorted(after) == sorted(before), f"files changed: {sorted(set(after) ^ set(before))}")
+    check(all(after[name] == before[name] for name in before), "the first run's files were rewritten")
+
+
+def overwrite_run_directory(ctx):
+    # The old run has a snapshot every step (3), the new one only the first and the last (2): the third is
+    # removed, and so are the other runs' files; the user's files (also one among the snapshots) stay.
+    old = ctx.trimps(hydrostatic_args(ctx, "output/snapshot interval=0.001") + ["--output", "run", "--quiet"])
+    check(old.returncode == 0, f"the first run: exit code {old.returncode}, expected 0")
+    check(len(os.listdir(ctx.path("run", "snapshots"))) == 3, "the first run did not write 3 snapshots")
+    user_files = {"notes.txt": b"my notes\n", os.path.join("snapshots", "README"): b"mine\n"}
+    for name, data in user_files.items():
+        with open(ctx.path("run", name), "wb") as f:
+            f.write(data)
+    result = ctx.trimps(hydrostatic_args(ctx, "output/snapshot interval=0") + ["--output", "run", "--overwrite"])
+    check(result.returncode == 0, f"the --overwrite run: exit code {result.returncode}, expected 0")
+    check_run_directory(ctx, "run", HYDROSTATIC_STEPS, HYDROSTATIC_PROBE)
+    snapshots = sorted(n for n in os.listdir(ctx.path("run", "snapshots")) if n.endswith(".h5"))
+    check(snapshots == ["snapshot_000000.h5", "snapshot_000001.h5"],
+          f"snapshots after --overwrite: {snapshots}, expected the new run's two")
+    with open(ctx.path("run", "particles.xdmf")) as f:
+        check(f.read().count("<Grid Name=\"snapshot_") == 2, "particles.xdmf does not list the new run's 2 snapshots")
+    for name, data in user_files.items():
+        path = ctx.path("run", name)
+        check(os.path.isfile(path), f"the user's {name} was removed")
+        with open(path, "rb") as f:
+            check(f.read() == data, f"the user's {name} was changed")
+
+
+def preview_into_finished_run(ctx):
+    # A preview writes only its own files: the run's index and snapshots stay byte for byte.
+    run = ctx.trimps(hydrostatic_args(ctx) + ["--output", "run", "--quiet"])
+    check(run.returncode == 0, f"the run: exit code {run.returncode}, expected 0")
+    before = file_contents(ctx.path("run"))
+    result = ctx.trimps(hydrostatic_args(ctx) + ["--output", "run", "--preview", "--quiet"])
+    check(result.returncode == 0, f"the preview: exit code {result.returncode}, expected 0")
+    after = file_contents(ctx.path("run"))
+    changed = [name for name in before if after.get(name) != before[name]]
+    check(not changed, f"the preview changed the run's {changed}")
+    added = sorted(set(after) - set(before))
+    check(added == sorted(PREVIEW_FILES), f"the preview added {added}, expected {sorted(PREVIEW_FILES)}")
+
+
+register("run_into_used_directory", run_into_used_directory)
+register("overwrite_run_directory", overwrite_run_directory)
+register("preview_into_finished_run", preview_into_finished_run)
 register("valid_run", valid_run)
 register("method_override", method_override)
 register("output_option", output_option)
@@ -814,8 +894,8 @@ def np2_bad_input(ctx):
 
 
 def preview(ctx):
-    """--preview writes snapshot 0, its index and a PNG of the initial particles, runs no step, and the
-    picture and the snapshot do not depend on the rank count."""
+    """--preview writes the initial particles (preview.h5 with its index preview.xdmf) and a PNG of them,
+    runs no step, and the picture and the particles do not depend on the rank count."""
     outputs = {}
     for ranks in (1, 2):
         out = f"preview-np{ranks}"
@@ -824,18 +904,20 @@ def preview(ctx):
         png = ctx.path(out, "preview.png")
         check(f"preview written: {png}" in result.stdout, f"no 'preview written' line naming {png}")
         found = listing(ctx.path(out))
-        expected = {"preview.png", "particles.xdmf", "snapshots", os.path.join("snapshots", "snapshot_000000.h5")}
+        expected = set(PREVIEW_FILES)
         check(found == expected,
-              f"{ranks} rank(s): wrote {sorted(found)}, expected {sorted(expected)} (no step, no summary)")
+              f"{ranks} rank(s): wrote {sorted(found)}, expected {sorted(expected)} (no step, no run files)")
         with open(png, "rb") as f:
             data = f.read()
         check(data[:8] == b"\x89PNG\r\n\x1a\n", "preview.png is not a PNG")
         width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
         check(100 <= width <= 1600 and 100 <= height <= 1200, f"preview.png is {width} x {height} pixels")
-        with open(ctx.path(out, "snapshots", "snapshot_000000.h5"), "rb") as f:
+        with open(ctx.path(out, "preview.xdmf")) as f:
+            check("preview.h5:/coordinates" in f.read(), "preview.xdmf does not point to preview.h5")
+        with open(ctx.path(out, "preview.h5"), "rb") as f:
             outputs[ranks] = (data, f.read())
     check(outputs[1][0] == outputs[2][0], "preview.png differs between 1 and 2 ranks")
-    check(outputs[1][1] == outputs[2][1], "the preview snapshot differs between 1 and 2 ranks")
+    check(outputs[1][1] == outputs[2][1], "the preview's particles differ between 1 and 2 ranks")
 
 
 def preview_bad_input(ctx):

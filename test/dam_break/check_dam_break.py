@@ -93,7 +93,7 @@ def main():
         extra = extra[2:]
     data = read_data(data_path)
 
-    command = [trimps, case, "--output", run_dir, "--quiet",
+    command = [trimps, case, "--output", run_dir, "--overwrite", "--quiet",
                "--set", f"particles/spacing={SPACING!r}", "--set", f"time/dt={DT_CAP!r}",
                "--set", "geometry/tank/x min=0.0", "--set", f"geometry/tank/x max={TANK_X_MAX!r}",
                "--set", "output/snapshot interval=0"] + extra

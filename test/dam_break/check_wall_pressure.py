@@ -55,7 +55,7 @@ def main():
         sys.exit(__doc__)
     trimps, case, run_dir = sys.argv[1:4]
     extra = sys.argv[4:]
-    command = [trimps, case, "--output", run_dir, "--quiet",
+    command = [trimps, case, "--output", run_dir, "--overwrite", "--quiet",
                "--set", f"particles/spacing={SPACING}", "--set", f"geometry/tank/x max={WALL}",
                "--set", f"pressure sensors/P1/x={WALL}", "--set", f"pressure sensors/P2/x={WALL}",
                "--set", f"pressure sensors/P1/radius={SPACING}", "--set", f"pressure sensors/P2/radius={SPACING}",

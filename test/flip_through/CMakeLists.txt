@@ -15,7 +15,7 @@ set_tests_properties(flip_through_coarse_np2 PROPERTIES LABELS "mpi;validation" 
 add_test(NAME flip_through_first_migration_np2
   COMMAND ${TRIMPS_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} 2 ${TRIMPS_MPIEXEC_FLAGS} $<TARGET_FILE:trimps>
           ${PROJECT_SOURCE_DIR}/examples/flip_through/flip_through.yaml --quiet
-          --output ${CMAKE_CURRENT_BINARY_DIR}/first_migration --set method=MPS --set time/end=0.12
+          --output ${CMAKE_CURRENT_BINARY_DIR}/first_migration --overwrite --set method=MPS --set time/end=0.12
           --set "time/fine window/enabled=false")
 set_tests_properties(flip_through_first_migration_np2 PROPERTIES LABELS "mpi" PROCESSORS 2 TIMEOUT 180)
 

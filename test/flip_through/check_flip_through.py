@@ -49,7 +49,8 @@ def main():
     results = {}
     for method in ["MPS", "CMPS-HS", "enhanced"]:
         run = os.path.join(work, method)
-        cmd = launcher + [trimps, case, "--quiet", "--output", run, "--set", f"method={method}"] + options
+        cmd = launcher + [trimps, case, "--quiet", "--output", run, "--overwrite", "--set", f"method={method}"]
+        cmd += options
         print(" ".join(shlex.quote(c) for c in cmd), flush=True)
         done = subprocess.run(cmd)
         if done.returncode != 0:

@@ -186,6 +186,22 @@ TEST_F(SnapshotWriterTest, XdmfListsEverySnapshotWithRelativePathsAndExactTimes)
   EXPECT_FALSE(fs::exists(writer.xdmfPath() + ".tmp"));
 }
 
+TEST_F(SnapshotWriterTest, OtherNamesLeaveTheRunFilesAlone) {
+  // The preview's names: its own index and one file beside it, no snapshots folder.
+  const trimps::HostParticles particles = makeParticles(4, 0);
+  trimps::SnapshotWriter writer(directory_.string(), comm(),
+                                {"preview.xdmf", [](int) { return std::string("preview.h5"); }});
+  writer.write(particles, 0.0);
+  EXPECT_EQ(writer.xdmfPath(), (directory_ / "preview.xdmf").string());
+  EXPECT_EQ(writer.snapshotPath(0), (directory_ / "preview.h5").string());
+  expectSnapshotMatches(writer.snapshotPath(0), particles, 0.0);
+  const std::string xdmf = readText(writer.xdmfPath());
+  EXPECT_NE(xdmf.find(">preview.h5:/coordinates<"), std::string::npos);
+  EXPECT_EQ(xmlAttributeValues(xdmf, "Name").front(), "particles");
+  EXPECT_FALSE(fs::exists(directory_ / "particles.xdmf"));
+  EXPECT_FALSE(fs::exists(directory_ / "snapshots"));
+}
+
 TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
   const trimps::HostParticles particles = makeParticles(11, 0);
   trimps::SnapshotWriter first((directory_ / "first").string(), comm());

@@ -316,7 +316,8 @@ std::string Simulation::preview() {
   agreeOnFailure(*comm_, [&] {
     if (comm_->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
   });
-  SnapshotWriter snapshots(outputDirectory_, comm_);
+  // The preview's own names: a preview into a run's directory leaves the run's index and snapshots alone.
+  SnapshotWriter snapshots(outputDirectory_, comm_, {"preview.xdmf", [](int) { return std::string("preview.h5"); }});
   snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
 
   // The probes and pressure sensors are marked on the picture of the particles.

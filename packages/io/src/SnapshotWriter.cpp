@@ -339,8 +339,13 @@ void writeIndexFile(const std::string& xdmfPath, const std::string& gridElements
 
 }  // namespace
 
-SnapshotWriter::SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm)
-    : comm_(std::move(comm)), directory_(directory), xdmfPath_((fs::path(directory) / "particles.xdmf").string()) {
+SnapshotWriter::SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm,
+                               SnapshotNames names)
+    : comm_(std::move(comm)),
+      directory_(directory),
+      names_(std::move(names)),
+      xdmfPath_((fs::path(directory) / names_.index).string()) {
+  if (!names_.snapshot) names_.snapshot = [](int index) { return "snapshots/" + snapshotFileName(index); };
   int initialized = 0;
   MPI_Initialized(&initialized);
   if (!initialized) throw std::logic_error("trimps::SnapshotWriter: MPI is not initialised");
@@ -350,7 +355,7 @@ SnapshotWriter::SnapshotWriter(const std::string& directory, Teuchos::RCP<const 
   // directory race, and the other ranks need only know that it exists before they write into it.
   std::string failure;
   if (comm_->getRank() == 0) {
-    const fs::path snapshotDirectory = fs::path(directory) / "snapshots";
+    const fs::path snapshotDirectory = (fs::path(directory) / names_.snapshot(0)).parent_path();
     std::error_code error;
     fs::create_directories(snapshotDirectory, error);
     if (error || !fs::is_directory(snapshotDirectory)) {
@@ -367,7 +372,7 @@ int SnapshotWriter::snapshotCount() const { return snapshotCount_; }
 const std::string& SnapshotWriter::xdmfPath() const { return xdmfPath_; }
 
 std::string SnapshotWriter::snapshotPath(int index) const {
-  return (fs::path(directory_) / "snapshots" / snapshotFileName(index)).string();
+  return (fs::path(directory_) / names_.snapshot(index)).string();
 }
 
 void SnapshotWriter::write(const HostParticles& block, double time) {
@@ -432,7 +437,7 @@ void SnapshotWriter::write(const HostParticles& block, double time) {
   }
 
   if (collective.rank == 0) {
-    gridElements_ += gridElement("snapshots/" + snapshotFileName(index), time, static_cast<long long>(rows.total));
+    gridElements_ += gridElement(names_.snapshot(index), time, static_cast<long long>(rows.total));
   }
   ++snapshotCount_;
   writeIndex();

@@ -65,9 +65,10 @@ class Simulation {
   //! failure). Returns how the run ended.
   RunStatus run();
 
-  //! Collective: writes the initial particles — snapshot 0 with its XDMF index, and preview.png,
-  //! the particles coloured by kind (fluid blue, wall red, dummy grey) with probes and sensors
-  //! marked in black — into the output directory, and runs no step. Returns the PNG's path.
+  //! Collective: writes the initial particles — preview.h5 with its XDMF index preview.xdmf, and
+  //! preview.png, the particles coloured by kind (fluid blue, wall red, dummy grey) with probes and
+  //! sensors marked in black — into the output directory, and runs no step. It writes no other file,
+  //! so a run's files in that directory stay as they were. Returns the PNG's path.
   std::string preview();
 
   //! One step without output; returns its report. Applies the solver failure policy: with

@@ -6,14 +6,23 @@
 #include <Teuchos_Comm.hpp>
 #include <Teuchos_RCP.hpp>
 
+#include <functional>
 #include <string>
 
 #include "trimps/particles/ParticleSet.hpp"
 
 namespace trimps {
 
+//! Where a SnapshotWriter puts its files, relative to its directory. The defaults are a run's
+//! names; the preview picks others, so that it never touches a run's files in the same directory.
+struct SnapshotNames {
+  std::string index = "particles.xdmf";  //!< the XDMF index
+  //! The relative path of snapshot number k (0-based); empty: snapshots/snapshot_NNNNNN.h5 (six digits).
+  std::function<std::string(int)> snapshot;
+};
+
 //! Writes <directory>/snapshots/snapshot_NNNNNN.h5 (one per call to write) and keeps
-//! <directory>/particles.xdmf listing every snapshot written so far.
+//! <directory>/particles.xdmf listing every snapshot written so far (other names: SnapshotNames).
 //! Each snapshot file holds, one row per particle in increasing global id: /coordinates (N x 2
 //! double), /velocity (N x 2 double), /pressure and /number_density (N double), /kind and
 //! /free_surface (N int32), /id (N int64), /connectivity (N int32, 0..N-1 = the global row: one
@@ -28,14 +37,15 @@ namespace trimps {
 //! on every rank alike, so that no rank is left waiting in a collective call.
 class SnapshotWriter {
  public:
-  //! Collective over comm: rank 0 creates directory/snapshots with its parents if absent, then all
+  //! Collective over comm: rank 0 creates directory/snapshots (the folder of names.snapshot(0)) with
+  //! its parents if absent, then all
   //! ranks wait for it (std::runtime_error naming the directory on every rank if it cannot). comm
   //! is a Teuchos::MpiComm (its raw communicator is used) or a Teuchos::SerialComm (MPI_COMM_SELF),
   //! else std::invalid_argument; MPI must be initialised either way, else std::logic_error.
   //! directory must name the same directory on every rank.
   //! Snapshot numbering starts at 0; files left in it by an earlier run are overwritten as the
   //! numbers are reached, and the index lists only the snapshots of this writer.
-  SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm);
+  SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm, SnapshotNames names = {});
 
   //! Collective: writes one snapshot at the given time (the same on every rank). block holds this
   //! rank's particles, which are consecutive rows of the snapshot: every global id on rank r is
@@ -53,7 +63,7 @@ class SnapshotWriter {
   //! Number of snapshots written by this writer (the same on every rank).
   int snapshotCount() const;
 
-  //! Path of the XDMF index, <directory>/particles.xdmf.
+  //! Path of the XDMF index, <directory>/particles.xdmf (or names.index).
   const std::string& xdmfPath() const;
 
   //! Path of snapshot number index (0-based), whether or not it has been written yet.
@@ -64,6 +74,7 @@ class SnapshotWriter {
 
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   std::string directory_;
+  SnapshotNames names_;
   std::string xdmfPath_;
   int snapshotCount_ = 0;
   //! The XDMF <Grid> elements of the snapshots written so far, kept so that each index rewrite
