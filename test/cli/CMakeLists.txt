@@ -51,3 +51,20 @@ foreach(entry IN LISTS cli_checks)
   endif()
   set_tests_properties(cli_${check} PROPERTIES LABELS "${labels}" TIMEOUT 60 PROCESSORS ${ranks})
 endforeach()
+
+# The fuzz test (fuzz_cases.py): 400 mutants of the repository's case files, each run with --preview,
+# two at a time, under a 10 s and a 4 GiB limit; every outcome must be exit 0 or exit 2 naming a key
+# or a line with nothing written. Valid previews take 0.2-0.7 s (measured on 2 cores), so 10 s is a
+# hang. --pending-limits tolerates, for now, the mutants that build a huge lattice (a spacing far
+# below the case's, a coordinate or a layer count of thousands) and hang or run out of memory: drop
+# it once particle counts are checked before allocation, when those must be bad input.
+# Needs PyYAML (Debian's python3-yaml) to read the cases.
+execute_process(COMMAND ${TRIMPS_PYTHON3} -c "import yaml" RESULT_VARIABLE cli_no_yaml OUTPUT_QUIET ERROR_QUIET)
+if(cli_no_yaml EQUAL 0)
+  add_test(NAME cli_fuzz_cases
+           COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cases.py --trimps $<TARGET_FILE:trimps>
+                   --root ${PROJECT_SOURCE_DIR} --count 400 --jobs 2 --timeout 10 --memory-mb 4096 --pending-limits)
+  set_tests_properties(cli_fuzz_cases PROPERTIES LABELS cli TIMEOUT 900 PROCESSORS 2)
+else()
+  message(STATUS "TriMPS: no PyYAML for ${TRIMPS_PYTHON3}, cli_fuzz_cases is skipped")
+endif()

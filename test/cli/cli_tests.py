@@ -360,6 +360,20 @@ bad_case("probe_far_from_wall_particles", lambda: with_value("probes/bottom/y", 
 bad_case("probe_named_time", lambda: with_value("probes/time", {"x": 0.09, "y": 0.01}),
          contains=["trimps/probes/time"], both_ways=True)
 
+def alias_bomb():
+    # Nine aliases a level, nine levels: 9^9 copies of a list if each alias were read as a copy.
+    lines = ["  a0: &a0 [x, x, x, x, x, x, x, x, x]"]
+    lines += [f"  a{k}: &a{k} {{" + ", ".join(f"k{j}: *a{k - 1}" for j in range(9)) + "}" for k in range(1, 10)]
+    return to_yaml(base_case()).replace("trimps:\n", "trimps:\n" + "\n".join(lines) + "\n", 1)
+
+
+bad_case("alias_bomb", alias_bomb, contains=["more than 1000000 keys and list entries"])
+
+# A wave far too long for its depth: first-order theory's H/S underflows to 0, an infinite stroke.
+bad_case("wavemaker_infinite_stroke",
+         lambda: with_value("wavemaker", {"enabled": True, "height": 0.01, "period": 2147483647, "depth": 0.1}),
+         contains=["trimps/wavemaker", "stroke must be positive and finite"])
+
 # Solver parameter lists: checked by name against Belos CG and MueLu.
 bad_case("unknown_belos_key", lambda: with_value("solver/Belos/Maximum Iteration", 50),
          contains=["trimps/solver/Belos/Maximum Iteration:", "unknown Belos parameter", "Maximum Iterations"])

@@ -124,8 +124,13 @@ WavemakerSettings readWavemaker(const Teuchos::ParameterList& c, const std::vect
            << wavemaker.stroke / wavemaker.design.stroke << " x the first-order stroke)";
       wavemaker.description += note.str();
     }
-    const PistonMotion motion(wavemaker.stroke, wavemaker.design.period, w.get<double>("ramp periods"), true);
-    wavemaker.motionAt = [motion](double t) { return motion.at(t); };
+    try {
+      // A wave far too long for its depth (a period of years) has H/S underflow to 0: an infinite stroke.
+      const PistonMotion motion(wavemaker.stroke, wavemaker.design.period, w.get<double>("ramp periods"), true);
+      wavemaker.motionAt = [motion](double t) { return motion.at(t); };
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(path + ": " + e.what() + " (from height, period and depth, or wavemaker/stroke)");
+    }
   } else {
     const std::string file = w.get<std::string>("motion file");
     if (file.empty() || file == "none") throw CaseError(path + "/motion file: required for motion: table");

@@ -69,6 +69,11 @@ TypedScalar typeOf(const YAML::Node& node) {
   return v;
 }
 
+// Far above any real case (the longest list of the examples has a few hundred numbers), far below
+// what an alias bomb (an anchored list, referenced nine times a level, a dozen levels deep) expands
+// to: yaml-cpp shares aliased nodes, but the list built here would hold each copy.
+constexpr long long maximumEntries = 1000000;
+
 class Reader {
  public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
@@ -76,6 +81,7 @@ class Reader {
   void mapping(const YAML::Node& node, Teuchos::ParameterList& list, const std::string& keyPath) const {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
+      count(it->first.Mark(), keyPath, 1);
       if (!it->first.IsScalar()) fail(it->first.Mark(), keyPath, "a key must be a plain name");
       const std::string key = it->first.Scalar();
       const std::string path = keyPath.empty() ? key : keyPath + "/" + key;
@@ -113,6 +119,7 @@ class Reader {
   void sequence(const YAML::Node& node, Teuchos::ParameterList& list, const std::string& key,
                 const std::string& path) const {
     if (node.size() == 0) fail(node.Mark(), path, "an empty list: give its entries, or leave the key out");
+    count(node.Mark(), path, static_cast<long long>(node.size()));
     std::vector<TypedScalar> items;
     ScalarType widest = ScalarType::Int;
     for (const auto& item : node) {
@@ -143,7 +150,17 @@ class Reader {
     }
   }
 
+  void count(const YAML::Mark& mark, const std::string& keyPath, long long entries) const {
+    entries_ += entries;
+    if (entries_ > maximumEntries) {
+      fail(mark, keyPath,
+           "the case holds more than " + std::to_string(maximumEntries) +
+               " keys and list entries (an alias counts as a copy of its anchor)");
+    }
+  }
+
   std::string path_;
+  mutable long long entries_ = 0;  //!< keys and list entries read so far
 };
 
 }  // namespace
