@@ -76,3 +76,9 @@ add_test(NAME case_reference_matches_schema
   COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_reference.py $<TARGET_FILE:trimps>
           ${PROJECT_SOURCE_DIR}/docs/case-reference.md)
 set_tests_properties(case_reference_matches_schema PROPERTIES LABELS "cli")
+
+# The run directory's checks (RunDirectory.hpp) on directories laid out by hand.
+trimps_add_gtest(test_run_directory
+  SOURCES RunDirectoryTest.cpp
+  LIBS trimps_driver
+  LABELS unit cli)
