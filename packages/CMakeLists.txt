@@ -113,4 +113,5 @@ trimps_add_layer(measurement
   DEPENDS case distribution)
 trimps_add_layer(driver
   SOURCES driver/src/TimeStepper.cpp driver/src/Checkpoint.cpp driver/src/Simulation.cpp driver/src/RunSummary.cpp
+          driver/src/RunDirectory.cpp
   DEPENDS case measurement solver io)

@@ -19,6 +19,7 @@
 
 #include "trimps/case/CaseError.hpp"
 #include "trimps/case/CaseSchema.hpp"
+#include "trimps/driver/RunDirectory.hpp"
 #include "trimps/driver/Simulation.hpp"
 
 namespace {
@@ -29,7 +30,7 @@ constexpr int exitRunFailed = 3;
 constexpr int exitInterrupted = 4;
 
 const char* usage =
-    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview]\n"
+    "usage: trimps CASE.yaml [--output DIR] [--set key=value ...] [--quiet] [--preview] [--overwrite]\n"
     "       trimps --restart RUN_DIR [--set key=value ...] [--quiet]   continue RUN_DIR's run\n"
     "       trimps --describe-case     print the case-file reference (Markdown)\n"
     "       trimps --help\n"
@@ -39,8 +40,10 @@ const char* usage =
     "--set time/end=0.5 --set solver/Belos/Maximum\\ Iterations=200.\n"
     "Writes DIR (default: the case's output/directory): particles.xdmf + snapshots/*.h5\n"
     "(open the .xdmf in ParaView), probes.csv and summary.json.\n"
-    "--preview writes only the initial particles (snapshot 0 and preview.png, coloured by kind)\n"
-    "and exits: check a case before running it.\n"
+    "A run into a directory holding another run's files is refused: --overwrite removes those\n"
+    "files first (only the files TriMPS writes; the directory and any other file stay).\n"
+    "--preview writes only the initial particles (preview.h5 + preview.xdmf, and preview.png,\n"
+    "coloured by kind) and exits: check a case before running it. It touches no run's files.\n"
     "--restart continues the run in RUN_DIR from its newest checkpoint (output/checkpoint interval,\n"
     "checkpoint wall minutes, or SIGINT/SIGTERM write them), e.g. with --set time/end=2.0.\n"
     "SIGINT or SIGTERM: the run writes a checkpoint and summary.json, then exits 4; a second\n"
@@ -57,6 +60,7 @@ struct CommandLine {
   bool help = false;
   bool describe = false;
   bool preview = false;
+  bool overwrite = false;  //!< replace another run's files in the output directory
 };
 
 // The first SIGINT or SIGTERM asks the run to stop at a checkpoint; a second one ends it at once.
@@ -95,6 +99,7 @@ CommandLine parse(int argc, char** argv) {
     else if (arg == "--describe-case") c.describe = true;
     else if (arg == "--quiet") c.quiet = true;
     else if (arg == "--preview") c.preview = true;
+    else if (arg == "--overwrite") c.overwrite = true;
     else if (arg == "--output" || arg == "-o") c.outputDirectory = value(arg);
     else if (arg == "--set") c.overrides.push_back(value(arg));
     else if (arg == "--restart") c.restartDirectory = value(arg);
@@ -176,6 +181,12 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
     options.overrides = overrides;
     options.stopRequested = [] { return stopSignal != 0; };
     simulation = std::make_unique<trimps::Simulation>(caseList, comm, options);
+    if (!command.preview) {
+      const auto mode = !command.restartDirectory.empty() ? trimps::RunDirectoryMode::Restart
+                        : command.overwrite               ? trimps::RunDirectoryMode::Overwrite
+                                                          : trimps::RunDirectoryMode::Fresh;
+      trimps::prepareRunDirectory(simulation->outputDirectory(), mode, *comm);
+    }
   } catch (const trimps::CaseError& e) {
     if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
     return exitUsage;

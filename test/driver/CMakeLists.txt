@@ -77,6 +77,12 @@ add_test(NAME case_reference_matches_schema
           ${PROJECT_SOURCE_DIR}/docs/case-reference.md)
 set_tests_properties(case_reference_matches_schema PROPERTIES LABELS "cli")
 
+# The run directory's checks (RunDirectory.hpp) on directories laid out by hand.
+trimps_add_gtest(test_run_directory
+  SOURCES RunDirectoryTest.cpp
+  LIBS trimps_driver
+  LABELS unit cli)
+
 # Checkpoints, restarts and signals (restart_tests.py): a run stopped by SIGKILL or SIGTERM and
 # restarted gives byte-identical CSV files, XDMF index and snapshots to the run that never stopped,
 # on 1 and 2 ranks; on another rank count it agrees within the solver tolerance.

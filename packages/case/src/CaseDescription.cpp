@@ -4,6 +4,7 @@
 #include "trimps/case/CaseDescription.hpp"
 
 #include <Teuchos_Array.hpp>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,6 +33,9 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double bytesPerParticle = 1650.0;
 // The default limit keeps half the memory free: the estimate is rough, and the machine runs more than one case.
 constexpr double memorySafetyFactor = 2.0;
+// Under an address-space limit (ulimit -v, as batch systems set) the libraries take their share
+// first: a small run's virtual size is about 330 MB (MPI, Kokkos, Trilinos, HDF5), rounded up.
+constexpr double libraryAddressSpace = 512.0 * 1024.0 * 1024.0;
 // The layer grid and the fluid regions' boxes cost the generator 8 to 50 bytes a lattice point: up to 16
 // points a particle stay below the particles' own share.
 constexpr double latticePointsPerParticle = 16.0;
@@ -170,8 +174,13 @@ WavemakerSettings readWavemaker(const Teuchos::ParameterList& c, const std::vect
            << wavemaker.stroke / wavemaker.design.stroke << " x the first-order stroke)";
       wavemaker.description += note.str();
     }
-    const PistonMotion motion(wavemaker.stroke, wavemaker.design.period, w.get<double>("ramp periods"), true);
-    wavemaker.motionAt = [motion](double t) { return motion.at(t); };
+    try {
+      // A wave far too long for its depth (a period of years) has H/S underflow to 0: an infinite stroke.
+      const PistonMotion motion(wavemaker.stroke, wavemaker.design.period, w.get<double>("ramp periods"), true);
+      wavemaker.motionAt = [motion](double t) { return motion.at(t); };
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(path + ": " + e.what() + " (from height, period and depth, or wavemaker/stroke)");
+    }
   } else {
     const std::string file = w.get<std::string>("motion file");
     if (file.empty() || file == "none") throw CaseError(path + "/motion file: required for motion: table");
@@ -400,7 +409,12 @@ long long defaultMaximumParticleCount() {
   // Without the figure (a sysconf failure) the limit of a 4 GiB machine.
   const double memory = pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize)
                                                   : 4.0 * 1024.0 * 1024.0 * 1024.0;
-  const double count = memory / (memorySafetyFactor * bytesPerParticle);
+  double usable = memory;
+  rlimit addressSpace{};
+  if (getrlimit(RLIMIT_AS, &addressSpace) == 0 && addressSpace.rlim_cur != RLIM_INFINITY) {
+    usable = std::min(usable, std::max(0.0, static_cast<double>(addressSpace.rlim_cur) - libraryAddressSpace));
+  }
+  const double count = usable / (memorySafetyFactor * bytesPerParticle);
   return static_cast<long long>(std::min(count, static_cast<double>(std::numeric_limits<int>::max())));
 }
 

@@ -506,7 +506,8 @@ std::string Simulation::preview() {
     agreeOnFailure(*comm_, [&] {
       if (comm_->getRank() == 0) createOutputDirectory(outputDirectory_);
     });
-    SnapshotWriter snapshots(outputDirectory_, comm_);
+    // The preview's own names: a preview into a run's directory leaves the run's index and snapshots alone.
+    SnapshotWriter snapshots(outputDirectory_, comm_, {"preview.xdmf", [](int) { return std::string("preview.h5"); }});
     snapshots.write(distributed_->ownedInGlobalIdOrder(), time_);
   });
 

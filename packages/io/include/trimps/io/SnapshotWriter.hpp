@@ -6,6 +6,7 @@
 #include <Teuchos_Comm.hpp>
 #include <Teuchos_RCP.hpp>
 
+#include <functional>
 #include <string>
 
 #include "trimps/particles/ParticleSet.hpp"
@@ -13,7 +14,7 @@
 namespace trimps {
 
 //! Writes <directory>/snapshots/snapshot_NNNNNN.h5 (one per call to write) and keeps
-//! <directory>/particles.xdmf listing every snapshot written so far.
+//! <directory>/particles.xdmf listing every snapshot written so far (other names: SnapshotNames).
 //! Each snapshot file holds, one row per particle in increasing global id: /coordinates (N x 2
 //! double), /velocity (N x 2 double), /pressure and /number_density (N double), /kind and
 //! /free_surface (N int32), /id (N int64), /connectivity (N int32, 0..N-1 = the global row: one
@@ -26,6 +27,14 @@ namespace trimps {
 //! with parallel HDF5 (MPI-IO). Rank 0 alone creates the directories and writes the index. Every
 //! error, whether found in the input or reported by HDF5 or the file system on any rank, is thrown
 //! on every rank alike, so that no rank is left waiting in a collective call.
+//! Where a SnapshotWriter puts its files, relative to its directory. The defaults are a run's
+//! names; the preview picks others, so that it never touches a run's files in the same directory.
+struct SnapshotNames {
+  std::string index = "particles.xdmf";  //!< the XDMF index
+  //! The relative path of snapshot number k (0-based); empty: snapshots/snapshot_NNNNNN.h5 (six digits).
+  std::function<std::string(int)> snapshot;
+};
+
 //! The snapshots a writer has written: what a run restarted from a checkpoint continues.
 struct SnapshotSeries {
   int count = 0;             //!< snapshots written
@@ -34,14 +43,15 @@ struct SnapshotSeries {
 
 class SnapshotWriter {
  public:
-  //! Collective over comm: rank 0 creates directory/snapshots with its parents if absent, then all
+  //! Collective over comm: rank 0 creates directory/snapshots (the folder of names.snapshot(0)) with
+  //! its parents if absent, then all
   //! ranks wait for it (std::runtime_error naming the directory on every rank if it cannot). comm
   //! is a Teuchos::MpiComm (its raw communicator is used) or a Teuchos::SerialComm (MPI_COMM_SELF),
   //! else std::invalid_argument; MPI must be initialised either way, else std::logic_error.
   //! directory must name the same directory on every rank.
   //! Snapshot numbering starts at 0; files left in it by an earlier run are overwritten as the
   //! numbers are reached, and the index lists only the snapshots of this writer.
-  SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm);
+  SnapshotWriter(const std::string& directory, Teuchos::RCP<const Teuchos::Comm<int>> comm, SnapshotNames names = {});
   //! Collective: continues the series of an earlier writer into the same directory (a restarted
   //! run): the next snapshot is number resume.count, snapshot files numbered from resume.count on
   //! are removed, and the index is rewritten to list the series' snapshots. resume is read on rank 0.
@@ -66,7 +76,7 @@ class SnapshotWriter {
   //! What a resumed writer needs (the grid elements on rank 0 only).
   SnapshotSeries series() const;
 
-  //! Path of the XDMF index, <directory>/particles.xdmf.
+  //! Path of the XDMF index, <directory>/particles.xdmf (or names.index).
   const std::string& xdmfPath() const;
 
   //! Path of snapshot number index (0-based), whether or not it has been written yet.
@@ -77,6 +87,7 @@ class SnapshotWriter {
 
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   std::string directory_;
+  SnapshotNames names_;
   std::string xdmfPath_;
   int snapshotCount_ = 0;
   //! The XDMF <Grid> elements of the snapshots written so far, kept so that each index rewrite
