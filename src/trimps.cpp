@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -242,6 +243,11 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Open MPI's shared-memory shared-file-pointer component maps a file in the session directory
+  // whenever MPI-IO opens a file, and prints "unable to open file for mmap" when runs started at
+  // once share that directory and one removes it first. HDF5 never uses shared file pointers, so
+  // the component is left out (unless the user chose the components).
+  setenv("OMPI_MCA_sharedfp", "^sm", /*overwrite=*/0);
   MPI_Init(&argc, &argv);
   int code = 0;
   {
