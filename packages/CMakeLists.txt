@@ -91,8 +91,8 @@ trimps_add_layer(solver
   DEPENDS operator
   TPLS solvers)
 trimps_add_layer(io
-  SOURCES io/src/ParticleFile.cpp io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp io/src/PngWriter.cpp
-          io/src/PreviewImage.cpp
+  SOURCES io/src/ParticleFile.cpp io/src/SnapshotWriter.cpp io/src/ProbeWriter.cpp io/src/SummaryWriter.cpp
+          io/src/PngWriter.cpp io/src/PreviewImage.cpp
   DEPENDS particles
   TPLS hdf5)
 target_link_libraries(trimps_io PRIVATE PNG::PNG)

@@ -101,8 +101,8 @@ def main():
         crest, trough = sum(crests) / len(crests), sum(troughs) / len(troughs)
         rows.append([it, used, crest, trough, crest + trough, len(crests)])
         print(f"calibrate: iteration {it}: stroke {used:.5f} m -> crest {100 * crest:+.2f} cm, trough "
-              f"{-100 * trough:+.2f} cm, swing {100 * (crest + trough):.2f} cm ({args.match} target {100 * target:.2f}) over "
-              f"{len(crests)} waves", flush=True)
+              f"{-100 * trough:+.2f} cm, swing {100 * (crest + trough):.2f} cm "
+              f"({args.match} target {100 * target:.2f}) over {len(crests)} waves", flush=True)
         if it == args.iterations:
             break
         stroke = used * (1.0 + 0.5 * (target / measure(crest, trough) - 1.0))
