@@ -24,8 +24,8 @@ stopped and restarted with one that never stopped:
 
 Bit-identity needs the restart to repeat what the uninterrupted run's pressure solver does: a
 checkpoint is written only after a step after which the next solve builds a new MueLu hierarchy
-(at most solver/reuse/rebuild interval steps after it is due), so the checkpoint interval used here
-(0.033 s, due at step 33) also checks that deferral.
+(at most solver/preconditioner rebuild interval steps after it is due), so the checkpoint interval used
+here (0.033 s, due at steps 33, 66, ...; measured: written at steps 33 and 72) also checks that deferral.
 
 usage: restart_tests.py TRIMPS CASE WORKDIR CHECK [MPIEXEC [FLAGS...]]
 """

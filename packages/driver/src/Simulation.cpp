@@ -486,7 +486,8 @@ RunStatus Simulation::run() {
     try {
       writeSnapshot();
     } catch (const std::exception& snapshotError) {
-      if (writer) std::cerr << "trimps: could not write the final snapshot: " << snapshotError.what() << "\n";
+      // Its first line: after running out of memory this fails too, and Kokkos appends a note on tracebacks.
+      if (writer) std::cerr << "trimps: could not write the final snapshot: " << firstLine(snapshotError) << "\n";
     }
   }
   statistics_.wallSeconds = wallBefore + wall();
