@@ -11,10 +11,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -78,14 +76,6 @@ void installStopHandlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw trimps::CaseError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 CommandLine parse(int argc, char** argv) {
@@ -158,7 +148,7 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
       overrides = options.restart->state.overrides;
       options.outputDirectory = command.restartDirectory;
     } else {
-      caseText = readText(command.casePath);
+      caseText = trimps::readCaseFileText(command.casePath);
       options.outputDirectory = command.outputDirectory;
     }
     overrides.insert(overrides.end(), command.overrides.begin(), command.overrides.end());

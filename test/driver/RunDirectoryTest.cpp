@@ -11,6 +11,7 @@
 
 #include <Teuchos_DefaultComm.hpp>
 
+#include "ScratchDirectory.hpp"
 #include "trimps/case/CaseError.hpp"
 #include "trimps/driver/RunDirectory.hpp"
 
@@ -19,17 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using trimps::RunDirectoryMode;
 
-class RunDirectoryTest : public ::testing::Test {
+class RunDirectoryTest : public trimps_test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("trimps_test_run_directory_" + std::to_string(getpid())) / info->name();
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(directory_.parent_path());
-  }
   void touch(const std::string& name) const {
     fs::create_directories((directory_ / name).parent_path());
     std::ofstream(directory_ / name) << name;
@@ -49,7 +41,6 @@ class RunDirectoryTest : public ::testing::Test {
       touch(name);
     }
   }
-  fs::path directory_;
 };
 
 const std::vector<std::string> runFiles = {"checkpoints/rank1/part.bin",

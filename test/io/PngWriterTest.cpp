@@ -11,24 +11,15 @@
 #include <vector>
 
 #include "PngFileReader.hpp"
+#include "ScratchDirectory.hpp"
 #include "trimps/io/PngWriter.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-class PngWriterTest : public ::testing::Test {
+class PngWriterTest : public trimps_test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("trimps_test_png_" + std::to_string(getpid())) / info->name();
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(directory_.parent_path());
-  }
-  fs::path directory_;
 };
 
 TEST_F(PngWriterTest, PixelsReadBackAsWritten) {

@@ -14,25 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "ScratchDirectory.hpp"
 #include "trimps/io/ProbeWriter.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-class ProbeWriterTest : public ::testing::Test {
+class ProbeWriterTest : public trimps_test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("trimps_test_io_" + std::to_string(getpid())) / info->name();
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(directory_.parent_path());
-  }
   std::string csvPath() const { return (directory_ / "probes.csv").string(); }
-  fs::path directory_;
 };
 
 std::uint64_t bitsOf(double value) {

@@ -22,6 +22,7 @@
 
 #include <Teuchos_DefaultComm.hpp>
 
+#include "ScratchDirectory.hpp"
 #include "SnapshotFileReader.hpp"
 #include "trimps/io/ParticleFile.hpp"
 #include "trimps/io/SnapshotWriter.hpp"
@@ -290,12 +291,8 @@ TEST_F(SnapshotWriterTest, WriteFailureNamesTheFileAndTheHdf5Call) {
 TEST_F(SnapshotWriterTest, FullDiskLeavesNoPartialFileAndPrintsNoHdf5Stack) {
   // A full disk, made by a 128 kB tmpfs (mounting it needs root; elsewhere the test is skipped).
   const fs::path disk = directory_ / "disk";
-  fs::create_directories(disk);
-  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=128k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
-  struct Unmount {
-    fs::path path;
-    ~Unmount() { umount2(path.c_str(), MNT_DETACH); }
-  } unmount{disk};
+  const trimps_test::TmpfsMount tmpfs(disk, "128k");
+  if (!tmpfs.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here";
   trimps::SnapshotWriter writer((disk / "run").string(), comm());
   writer.write(makeParticles(3, 0), 0.0);
   // 20 000 particles take 1.4 MB: the write fails part way.

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "ScratchDirectory.hpp"
 #include "trimps/io/SummaryWriter.hpp"
 
 namespace {
@@ -30,17 +31,8 @@ std::uint64_t bitsOf(double value) {
   return bits;
 }
 
-class WriteJsonFileTest : public ::testing::Test {
+class WriteJsonFileTest : public trimps_test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("trimps_test_io_" + std::to_string(getpid())) / info->name();
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(directory_.parent_path());
-  }
   //! Writes value to a file of this test and returns the file's text.
   std::string written(const Json& value) {
     const fs::path path = directory_ / "document.json";
@@ -53,7 +45,6 @@ class WriteJsonFileTest : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
-  fs::path directory_;
 };
 
 TEST_F(WriteJsonFileTest, WritesIndentedByTwoWithAFinalNewlineReplacingAnOldFile) {
@@ -190,12 +181,8 @@ TEST_F(WriteJsonFileTest, KeepsTheOldFileWhenTheRenameFails) {
 TEST_F(WriteJsonFileTest, FullDiskLeavesNoTemporaryFile) {
   // A full disk, made by a 64 kB tmpfs (mounting it needs root; elsewhere the test is skipped).
   const fs::path disk = directory_ / "disk";
-  fs::create_directories(disk);
-  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
-  struct Unmount {
-    fs::path path;
-    ~Unmount() { umount2(path.c_str(), MNT_DETACH); }
-  } unmount{disk};
+  const trimps_test::TmpfsMount tmpfs(disk, "64k");
+  if (!tmpfs.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here";
   const fs::path path = disk / "summary.json";
   try {
     trimps::writeJsonFile(path.string(), Json{{"text", std::string(1 << 20, 'x')}});

@@ -918,13 +918,15 @@ void describeSection(std::ostringstream& out, const SectionSpec& section, const 
 
 }  // namespace
 
-Teuchos::ParameterList readCaseFile(const std::string& path) {
+std::string readCaseFileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError(path + ": cannot open the case file");
   std::ostringstream text;
   text << in.rdbuf();
-  return readCaseText(text.str(), path);
+  return text.str();
 }
+
+Teuchos::ParameterList readCaseFile(const std::string& path) { return readCaseText(readCaseFileText(path), path); }
 
 Teuchos::ParameterList readCaseText(const std::string& text, const std::string& path) {
   Teuchos::RCP<Teuchos::ParameterList> file;

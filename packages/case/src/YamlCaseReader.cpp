@@ -9,13 +9,12 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <regex>
 #include <set>
-#include <sstream>
 
 #include "trimps/case/CaseError.hpp"
+#include "trimps/case/CaseSchema.hpp"
 
 namespace trimps {
 
@@ -168,11 +167,7 @@ class Reader {
 }  // namespace
 
 Teuchos::ParameterList readYamlParameters(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CaseError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return readYamlText(text.str(), path);
+  return readYamlText(readCaseFileText(path), path);
 }
 
 Teuchos::ParameterList readYamlText(const std::string& text, const std::string& path) {

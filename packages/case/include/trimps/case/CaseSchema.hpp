@@ -18,6 +18,8 @@ constexpr const char* caseRootName = "trimps";
 //! the file (and for YAML the line and the key path) on a missing file, a syntax error, a duplicate
 //! key or a nested list.
 Teuchos::ParameterList readCaseFile(const std::string& path);
+//! The bytes of the case file at path; throws CaseError "<path>: cannot open the case file".
+std::string readCaseFileText(const std::string& path);
 //! The same for the text of a case file (a checkpoint keeps the one its run was made from); path
 //! names it in messages and, by its extension, says whether it is XML.
 Teuchos::ParameterList readCaseText(const std::string& text, const std::string& path);
