@@ -4,3 +4,11 @@ trimps_add_gtest(test_geometry
   SOURCES GeometryTest.cpp
   LIBS trimps_driver
   LABELS unit)
+# 3D box geometry: the tank against a direct box generation (positions, kinds, global-id order) and
+# hand-counted shells, an obstacle's layers, the level cut, faces, the estimate (within a factor
+# 1.5 of the count made: 1.19 to 1.37 on its geometries), full neighbourhoods by the walls, bad
+# input, and the 3.22 m dam-break tank at l0 = 2 cm (under a second per million lattice points).
+trimps_add_gtest(test_box_geometry
+  SOURCES BoxGeometryTest.cpp
+  LIBS trimps_driver
+  LABELS unit)
