@@ -138,7 +138,8 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
     if (!command.restartDirectory.empty()) {
       // The case as the run was made: its text and overrides from the checkpoint, then the new ones.
       try {
-        options.restart = std::make_shared<trimps::Checkpoint>(trimps::readNewestCheckpoint(command.restartDirectory));
+        options.restart =
+            std::make_shared<trimps::Checkpoint<2>>(trimps::readNewestCheckpoint<2>(command.restartDirectory));
       } catch (const std::runtime_error& e) {
         throw trimps::CaseError(std::string("--restart: ") + e.what());
       }

@@ -16,7 +16,7 @@
 //! measured step it records, per rank: the time by phase (the table shows the maximum over ranks,
 //! and "other" = step wall time minus the phases), the owned and ghost particles, and the bytes
 //! this rank sent for migration, ghost construction and ghost refreshes (the deltas of
-//! DistributedParticles::communicationVolume()), plus an ESTIMATE of the pressure solve's traffic:
+//! DistributedParticles<2>::communicationVolume()), plus an ESTIMATE of the pressure solve's traffic:
 //! per CG iteration one import of the ghost unknowns of the matrix-vector product, i.e. this rank's
 //! exported pressure-carrying (fluid + wall) particles x 8 bytes x iterations. The Gauss-Seidel
 //! smoother, the AMG levels and set-up (and the residual check) send more; that estimate is a lower

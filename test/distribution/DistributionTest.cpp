@@ -1,5 +1,5 @@
 //! \file DistributionTest.cpp
-//! DistributedParticles on 1, 2 and 3 ranks. Every expectation is computed independently of the
+//! DistributedParticles<2> on 1, 2 and 3 ranks. Every expectation is computed independently of the
 //! layer: particle fields are functions of the global id, positions are replayed from the same
 //! displacement formula, and the expected ghost set is found by brute force over all particles
 //! gathered on every rank.
@@ -42,8 +42,8 @@ void displacement(long long id, int round, double& dx, double& dy) {
   dy = 2.0 * spacing * (static_cast<double>((h / 1000) % 1000) / 999.0 - 0.5);
 }
 
-ParticleSet lattice() {
-  ParticleSet p(columns * rows);
+ParticleSet<2> lattice() {
+  ParticleSet<2> p(columns * rows);
   for (int i = 0; i < p.size(); ++i) {
     const long long id = (i * 7919LL) % p.size();  // ids not in index order: the layer must not assume it
     p.globalId(i) = id;
@@ -58,8 +58,8 @@ ParticleSet lattice() {
 }
 
 // Moves every owned particle by its round-k displacement (owners move their particles, as the stepper does).
-void displaceOwned(DistributedParticles& d, int round) {
-  ParticleSet& p = d.particles();
+void displaceOwned(DistributedParticles<2>& d, int round) {
+  ParticleSet<2>& p = d.particles();
   for (int i = 0; i < p.numOwned; ++i) {
     double dx, dy;
     displacement(p.globalId(i), round, dx, dy);
@@ -80,12 +80,12 @@ struct Everyone {
   std::vector<double> x, y;
   std::vector<int> owner;
 };
-Everyone gather(const DistributedParticles& d) {
+Everyone gather(const DistributedParticles<2>& d) {
   const auto& comm = *d.comm();
   const long long n = d.globalCount();
   std::vector<double> x(n, 0.0), y(n, 0.0), xs(n), ys(n);
   std::vector<int> owner(n, 0), owners(n);
-  const ParticleSet& p = d.particles();
+  const ParticleSet<2>& p = d.particles();
   for (int i = 0; i < p.numOwned; ++i) {
     x[p.globalId(i)] = p.position(i, 0);
     y[p.globalId(i)] = p.position(i, 1);
@@ -97,7 +97,7 @@ Everyone gather(const DistributedParticles& d) {
   return {xs, ys, owners};
 }
 
-void expectFieldsFollowIds(const ParticleSet& p) {
+void expectFieldsFollowIds(const ParticleSet<2>& p) {
   for (int i = 0; i < p.size(); ++i) {
     const long long id = p.globalId(i);
     ASSERT_EQ(p.velocity(i, 0), velocityX(id)) << "particle " << id;
@@ -108,8 +108,8 @@ void expectFieldsFollowIds(const ParticleSet& p) {
 }
 
 TEST(Decomposition, BoxesTileThePlane) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options());
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options());
   const auto& boxes = d.decomposition().boxes();
   ASSERT_EQ(static_cast<int>(boxes.size()), world()->getSize());
   for (double x = -1.0; x <= 2.0; x += 0.00731) {
@@ -127,10 +127,10 @@ TEST(Decomposition, BoxesTileThePlane) {
 }
 
 TEST(DistributedParticles, OwnsEveryParticleOnceInsideItsBox) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options());
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options());
   EXPECT_NO_THROW(d.checkGlobalIds());
-  const ParticleSet& p = d.particles();
+  const ParticleSet<2>& p = d.particles();
   const Box& mine = d.decomposition().boxes()[world()->getRank()];
   for (int i = 0; i < p.numOwned; ++i) {
     const double point[2] = {p.position(i, 0), p.position(i, 1)};
@@ -143,10 +143,10 @@ TEST(DistributedParticles, OwnsEveryParticleOnceInsideItsBox) {
 }
 
 TEST(DistributedParticles, ConservesIdsAndFieldsThroughRepeatedMigrationAndRebalancing) {
-  const ParticleSet all = lattice();
+  const ParticleSet<2> all = lattice();
   // Threshold 1: every round whose imbalance is not perfect repartitions as well as migrates.
   for (double threshold : {1.0, 10.0}) {
-    DistributedParticles d(all, world(), options(threshold));
+    DistributedParticles<2> d(all, world(), options(threshold));
     long long migrated = 0, rebalances = 0;
     for (int round = 0; round < 12; ++round) {
       displaceOwned(d, round);
@@ -157,7 +157,7 @@ TEST(DistributedParticles, ConservesIdsAndFieldsThroughRepeatedMigrationAndRebal
       EXPECT_EQ(globalSum(*world(), static_cast<long long>(d.particles().numOwned)), d.globalCount());
       expectFieldsFollowIds(d.particles());
       // Positions replayed independently: the initial lattice plus every displacement so far.
-      const ParticleSet& q = d.particles();
+      const ParticleSet<2>& q = d.particles();
       const Box& mine = d.decomposition().boxes()[world()->getRank()];
       for (int i = 0; i < q.size(); ++i) {
         const long long id = q.globalId(i);
@@ -183,8 +183,8 @@ TEST(DistributedParticles, ConservesIdsAndFieldsThroughRepeatedMigrationAndRebal
 }
 
 TEST(DistributedParticles, GhostsAreExactlyTheOtherRanksParticlesWithinTheHalo) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options(1.0));
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options(1.0));
   for (int round = 0; round < 3; ++round) {
     displaceOwned(d, round);
     d.redistribute();
@@ -196,7 +196,7 @@ TEST(DistributedParticles, GhostsAreExactlyTheOtherRanksParticlesWithinTheHalo) 
       const double point[2] = {everyone.x[id], everyone.y[id]};
       if (everyone.owner[id] != rank && mine.distance(point) < haloWidth) expected.insert(id);
     }
-    const ParticleSet& q = d.particles();
+    const ParticleSet<2>& q = d.particles();
     const Halo& halo = d.halo();
     ASSERT_EQ(halo.numGhosts(), q.numGhosts());
     for (int g = 0; g < q.numGhosts(); ++g) {
@@ -213,9 +213,9 @@ TEST(DistributedParticles, GhostsAreExactlyTheOtherRanksParticlesWithinTheHalo) 
 }
 
 TEST(Halo, RefreshCopiesTheOwnersValuesIntoGhosts) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options());
-  ParticleSet& p = d.particles();
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options());
+  ParticleSet<2>& p = d.particles();
   for (int i = 0; i < p.numOwned; ++i) {
     p.pressure(i) = 3.0 * p.globalId(i) + 1.0;
     p.freeSurface(i) = static_cast<int>(p.globalId(i) % 2);
@@ -243,10 +243,10 @@ TEST(Halo, RefreshCopiesTheOwnersValuesIntoGhosts) {
 }
 
 TEST(DistributedParticles, RebalancesWhenTheLoadConcentrates) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options(1.1));
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options(1.1));
   // Squeeze every particle into the left fifth of the lattice: the initial boxes become unbalanced.
-  ParticleSet& p = d.particles();
+  ParticleSet<2>& p = d.particles();
   for (int i = 0; i < p.numOwned; ++i) p.position(i, 0) *= 0.2;
   const RedistributionReport report = d.redistribute();
   EXPECT_NO_THROW(d.checkGlobalIds());
@@ -258,9 +258,9 @@ TEST(DistributedParticles, RebalancesWhenTheLoadConcentrates) {
 }
 
 TEST(DistributedParticles, OwnedInGlobalIdOrderGivesContiguousBlocks) {
-  const ParticleSet all = lattice();
-  DistributedParticles d(all, world(), options());
-  const HostParticles block = d.ownedInGlobalIdOrder();
+  const ParticleSet<2> all = lattice();
+  DistributedParticles<2> d(all, world(), options());
+  const HostParticles<2> block = d.ownedInGlobalIdOrder();
   const long long n = d.globalCount();
   const int size = world()->getSize(), rank = world()->getRank();
   long long before = 0;
@@ -281,9 +281,9 @@ TEST(DistributedParticles, OwnedInGlobalIdOrderGivesContiguousBlocks) {
 }
 
 TEST(DistributedParticles, RejectsIdsThatAreNotZeroToNMinusOne) {
-  ParticleSet all = lattice();
+  ParticleSet<2> all = lattice();
   all.globalId(5) = all.globalId(6);
-  EXPECT_THROW(DistributedParticles(all, world(), options()), std::invalid_argument);
+  EXPECT_THROW(DistributedParticles<2>(all, world(), options()), std::invalid_argument);
 }
 
 TEST(Collective, AFailureOnOneRankIsRaisedOnEveryRank) {

@@ -184,8 +184,8 @@ void expectRejected(Teuchos::ParameterList c, const std::string& fragment) {
 // whatever sign the pressures have (the column is the PPE's solution, unclamped).
 struct HandSetSensors {
   Teuchos::ParameterList validated;
-  trimps::ParticleSet particles;
-  trimps::HostParticles host;
+  trimps::ParticleSet<2> particles;
+  trimps::HostParticles<2> host;
   std::unique_ptr<trimps::Sensors> sensors;
   explicit HandSetSensors(double radius) {
     Teuchos::ParameterList c = stillWater("CMPS-HS");

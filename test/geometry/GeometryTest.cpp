@@ -218,7 +218,7 @@ DensityReport numberDensity(const Teuchos::ParameterList& raw, double level) {
   const auto p = trimps::generateParticles(geometry);
   const auto faces = trimps::geometryFaces(geometry);
   const double re = 3.1 * l0;
-  const double n0 = trimps::computeLatticeConstants(l0, re).numberDensity;
+  const double n0 = trimps::computeLatticeConstants(2, l0, re).numberDensity;
   EXPECT_GE(minimumDistance(p), l0 - 1.0e-9);
   DensityReport report;
   for (size_t a = 0; a < p.size(); ++a) {

@@ -58,12 +58,12 @@ const PreviewMarker marker{1.5, 0.75};
 
 //! The points this rank owns (dealt out by index), then two ghosts that must not be drawn: one
 //! outside the extent (it would change the picture's size) and a wall on the background.
-trimps::ParticleSet particlesOf(int rank, int ranks) {
+trimps::ParticleSet<2> particlesOf(int rank, int ranks) {
   std::vector<Point> owned;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (static_cast<int>(i) % ranks == rank) owned.push_back(points[i]);
   const std::vector<Point> ghosts = {{3.0, 3.0, ParticleKind::Fluid}, {0.5, 0.5, ParticleKind::Wall}};
-  trimps::ParticleSet set(static_cast<int>(owned.size() + ghosts.size()));
+  trimps::ParticleSet<2> set(static_cast<int>(owned.size() + ghosts.size()));
   set.numOwned = static_cast<int>(owned.size());
   auto position = Kokkos::create_mirror_view(set.position);
   auto kind = Kokkos::create_mirror_view(set.kind);

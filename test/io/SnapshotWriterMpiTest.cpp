@@ -89,8 +89,8 @@ Fields fieldsOf(long long id, int variant) {
 }
 
 //! The particles with the given ids, in the given order.
-trimps::HostParticles particlesWithIds(const std::vector<long long>& ids, int variant) {
-  trimps::HostParticles p = trimps::HostParticles(static_cast<int>(ids.size()));
+trimps::HostParticles<2> particlesWithIds(const std::vector<long long>& ids, int variant) {
+  trimps::HostParticles<2> p = trimps::HostParticles<2>(static_cast<int>(ids.size()));
   for (int i = 0; i < p.size(); ++i) {
     const Fields f = fieldsOf(ids[i], variant);
     p.globalId(i) = ids[i];
@@ -230,7 +230,7 @@ void expectCollectiveWriteMatchesOneRank(const Teuchos::RCP<const Comm>& comm, c
     trimps::SnapshotWriter writer(oneRank.string(), alone);
     trimps::SnapshotWriter serialWriter(serialComm.string(), Teuchos::rcp(new Teuchos::SerialComm<int>()));
     for (int s = 0; s < 2; ++s) {
-      const trimps::HostParticles all = particlesWithIds(shuffledIds(0, stateSize, 1000u + s), s);
+      const trimps::HostParticles<2> all = particlesWithIds(shuffledIds(0, stateSize, 1000u + s), s);
       writer.write(all, snapshotTimes[s]);
       serialWriter.write(all, snapshotTimes[s]);
     }
@@ -289,7 +289,7 @@ TEST_F(SnapshotWriterMpiTest, AnEmptyLastBlockWritesTheSameSnapshotAsOneRank) {
 
 TEST_F(SnapshotWriterMpiTest, WritesASnapshotWithNoParticlesOnAnyRank) {
   trimps::SnapshotWriter writer(directory_.string(), comm_);
-  writer.write(trimps::HostParticles(0), 0.5);
+  writer.write(trimps::HostParticles<2>(0), 0.5);
   EXPECT_EQ(writer.snapshotCount(), 1);
   comm_->barrier();
   if (rank_ == 0) {
@@ -329,7 +329,7 @@ void expectThrowsOnEveryRank(const Comm& comm, const std::function<void()>& call
 }
 
 //! Rank r's block of ids firsts[r] .. lasts[r] - 1, unsorted.
-trimps::HostParticles blockOf(int rank, const std::vector<long long>& firsts, const std::vector<long long>& lasts) {
+trimps::HostParticles<2> blockOf(int rank, const std::vector<long long>& firsts, const std::vector<long long>& lasts) {
   return particlesWithIds(shuffledIds(firsts[rank], lasts[rank], 5u + rank), 0);
 }
 
@@ -345,7 +345,7 @@ TEST_F(SnapshotWriterMpiTest, MisorderedBlocksThrowOnEveryRank) {
   {
     SCOPED_TRACE("rank 1 holds ids smaller than rank 0's");
     firsts[0] = 100, lasts[0] = 200, firsts[1] = 0, lasts[1] = 100;
-    const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
+    const trimps::HostParticles<2> block = blockOf(rank_, firsts, lasts);
     expectThrowsOnEveryRank<std::invalid_argument>(
         *comm_, [&] { writer.write(block, 0.0); },
         "smallest id on rank 1, 0, is not larger than the largest "
@@ -354,14 +354,14 @@ TEST_F(SnapshotWriterMpiTest, MisorderedBlocksThrowOnEveryRank) {
   {
     SCOPED_TRACE("ranks 0 and 1 share an id");
     firsts[0] = 0, lasts[0] = 101, firsts[1] = 100, lasts[1] = 200;
-    const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
+    const trimps::HostParticles<2> block = blockOf(rank_, firsts, lasts);
     expectThrowsOnEveryRank<std::invalid_argument>(
         *comm_, [&] { writer.write(block, 0.0); }, "not ordered by global id across ranks");
   }
   if (ranks_ >= 3) {
     SCOPED_TRACE("rank 2 holds ids smaller than rank 0's, with an empty rank 1 between them");
     firsts[0] = 100, lasts[0] = 200, firsts[1] = lasts[1] = 0, firsts[2] = 0, lasts[2] = 100;
-    const trimps::HostParticles block = blockOf(rank_, firsts, lasts);
+    const trimps::HostParticles<2> block = blockOf(rank_, firsts, lasts);
     expectThrowsOnEveryRank<std::invalid_argument>(
         *comm_, [&] { writer.write(block, 0.0); },
         "smallest id on rank 2, 0, is not larger than the largest "
@@ -384,7 +384,7 @@ TEST_F(SnapshotWriterMpiTest, MisorderedBlocksThrowOnEveryRank) {
 TEST_F(SnapshotWriterMpiTest, ABadTimeThrowsOnEveryRank) {
   trimps::SnapshotWriter writer(directory_.string(), comm_);
   const std::vector<long long> bounds = unevenBounds(ranks_);
-  const trimps::HostParticles block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 3u), 0);
+  const trimps::HostParticles<2> block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 3u), 0);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   expectThrowsOnEveryRank<std::invalid_argument>(
       *comm_, [&] { writer.write(block, nan); }, "is not finite");
@@ -433,7 +433,7 @@ TEST_F(SnapshotWriterMpiTest, AnHdf5FailureThrowsOnEveryRank) {
   if (rank_ == 0) fs::remove_all(directory_ / "snapshots");
   comm_->barrier();
   const std::vector<long long> bounds = unevenBounds(ranks_);
-  const trimps::HostParticles block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 4u), 0);
+  const trimps::HostParticles<2> block = particlesWithIds(shuffledIds(bounds[rank_], bounds[rank_ + 1], 4u), 0);
   {
     const QuietHdf5 quiet;
     expectThrowsOnEveryRank<std::runtime_error>(

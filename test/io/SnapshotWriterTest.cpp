@@ -56,8 +56,8 @@ class SnapshotWriterTest : public ::testing::Test {
 //! n particles with ids 10, 20, ..., 10 n in zigzag order (largest, smallest, second largest, ...) and
 //! values that a lossy write would alter: thirds, subnormals, a negative zero and a NaN.
 //! variant changes the values.
-trimps::HostParticles makeParticles(int n, int variant) {
-  trimps::HostParticles p(n);
+trimps::HostParticles<2> makeParticles(int n, int variant) {
+  trimps::HostParticles<2> p(n);
   for (int i = 0; i < n; ++i) {
     const long long idRank = i % 2 == 0 ? n - 1 - i / 2 : i / 2;
     const long long id = 10 * idRank + 10;
@@ -77,7 +77,7 @@ trimps::HostParticles makeParticles(int n, int variant) {
 }
 
 //! Input rows in increasing global id: the order the snapshot rows must have.
-std::vector<int> rowsById(const trimps::HostParticles& p) {
+std::vector<int> rowsById(const trimps::HostParticles<2>& p) {
   std::vector<int> rows(static_cast<std::size_t>(p.size()));
   for (int i = 0; i < p.size(); ++i) rows[i] = i;
   std::sort(rows.begin(), rows.end(), [&](int a, int b) { return p.globalId(a) < p.globalId(b); });
@@ -102,7 +102,7 @@ std::vector<std::string> xmlAttributeValues(const std::string& text, const std::
   return values;
 }
 
-void expectSnapshotMatches(const std::string& path, const trimps::HostParticles& p, double time) {
+void expectSnapshotMatches(const std::string& path, const trimps::HostParticles<2>& p, double time) {
   SCOPED_TRACE(path);
   const std::vector<int> rows = rowsById(p);
   const hsize_t n = static_cast<hsize_t>(p.size());
@@ -146,7 +146,7 @@ void expectSnapshotMatches(const std::string& path, const trimps::HostParticles&
 }
 
 TEST_F(SnapshotWriterTest, RoundTripsEveryDatasetBitForBitSortedById) {
-  const trimps::HostParticles first = makeParticles(7, 0), second = makeParticles(8, 1);
+  const trimps::HostParticles<2> first = makeParticles(7, 0), second = makeParticles(8, 1);
   const double firstTime = 0.0, secondTime = 1.0 / 3.0;
   trimps::SnapshotWriter writer(directory_.string(), comm());
   EXPECT_EQ(writer.snapshotCount(), 0);
@@ -191,7 +191,7 @@ TEST_F(SnapshotWriterTest, XdmfListsEverySnapshotWithRelativePathsAndExactTimes)
 
 TEST_F(SnapshotWriterTest, OtherNamesLeaveTheRunFilesAlone) {
   // The preview's names: its own index and one file beside it, no snapshots folder.
-  const trimps::HostParticles particles = makeParticles(4, 0);
+  const trimps::HostParticles<2> particles = makeParticles(4, 0);
   trimps::SnapshotWriter writer(directory_.string(), comm(),
                                 {"preview.xdmf", [](int) { return std::string("preview.h5"); }});
   writer.write(particles, 0.0);
@@ -206,7 +206,7 @@ TEST_F(SnapshotWriterTest, OtherNamesLeaveTheRunFilesAlone) {
 }
 
 TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
-  const trimps::HostParticles particles = makeParticles(11, 0);
+  const trimps::HostParticles<2> particles = makeParticles(11, 0);
   trimps::SnapshotWriter first((directory_ / "first").string(), comm());
   first.write(particles, 0.25);
   // HDF5 object headers record times to the second; a later write must still match.
@@ -223,9 +223,9 @@ TEST_F(SnapshotWriterTest, SameInputGivesByteIdenticalFiles) {
 TEST_F(SnapshotWriterTest, WritesAnEmptyParticleSet) {
   trimps::SnapshotWriter writer(directory_.string(), comm());
   writer.write(makeParticles(1, 0), 0.0);
-  trimps::HostParticles empty;
-  empty.position = trimps::VectorView::HostMirror("position", 0);
-  empty.velocity = trimps::VectorView::HostMirror("velocity", 0);
+  trimps::HostParticles<2> empty;
+  empty.position = trimps::VectorView<2>::HostMirror("position", 0);
+  empty.velocity = trimps::VectorView<2>::HostMirror("velocity", 0);
   empty.pressure = trimps::ScalarView::HostMirror("pressure", 0);
   empty.numberDensity = trimps::ScalarView::HostMirror("numberDensity", 0);
   empty.kind = trimps::IntView::HostMirror("kind", 0);
@@ -317,7 +317,7 @@ TEST_F(SnapshotWriterTest, FullDiskLeavesNoPartialFileAndPrintsNoHdf5Stack) {
 // all read back exactly whatever order the block was given in.
 TEST_F(SnapshotWriterTest, ParticleFileKeepsOwnersAndTextsExactly) {
   fs::create_directories(directory_);
-  const trimps::HostParticles p = makeParticles(7, 1);
+  const trimps::HostParticles<2> p = makeParticles(7, 1);
   std::vector<int> owner(7);
   for (int i = 0; i < 7; ++i) owner[i] = static_cast<int>(p.globalId(i) / 10 % 4);
   trimps::ParticleFileExtras extras;
@@ -328,7 +328,7 @@ TEST_F(SnapshotWriterTest, ParticleFileKeepsOwnersAndTextsExactly) {
   const std::string path = (directory_ / "checkpoint.h5").string();
   EXPECT_EQ(trimps::writeParticleFile(path, p, 0.25, comm(), extras), 7);
 
-  const trimps::ParticleFileContents back = trimps::readParticleFile(path, {"state", "case", "empty", "absent"});
+  const trimps::ParticleFileContents<2> back = trimps::readParticleFile<2>(path, {"state", "case", "empty", "absent"});
   EXPECT_EQ(bitsOf(back.time), bitsOf(0.25));
   EXPECT_EQ(back.texts.at("state"), state);
   EXPECT_EQ(back.texts.at("case"), caseText);
@@ -350,7 +350,7 @@ TEST_F(SnapshotWriterTest, ParticleFileKeepsOwnersAndTextsExactly) {
     EXPECT_EQ(back.particles.kind(row), p.kind(i));
     EXPECT_EQ(back.particles.freeSurface(row), p.freeSurface(i));
   }
-  EXPECT_THROW(trimps::readParticleFile((directory_ / "none.h5").string()), std::runtime_error);
+  EXPECT_THROW(trimps::readParticleFile<2>((directory_ / "none.h5").string()), std::runtime_error);
 }
 
 // A restarted run's writer continues the series: the snapshots written after the checkpoint go, and

@@ -35,9 +35,9 @@ double sampleY(long long id) { return 0.01 * static_cast<double>(id / 3); }
 double sampleVelocityX(int snapshot) { return 0.5 * snapshot; }
 double sampleVelocityY(long long id) { return -0.25 * static_cast<double>(id); }
 
-trimps::HostParticles makeSample(int snapshot) {
+trimps::HostParticles<2> makeSample(int snapshot) {
   const int n = sampleParticleCount;
-  trimps::HostParticles p(n);
+  trimps::HostParticles<2> p(n);
   for (int i = 0; i < n; ++i) {
     const long long id = sampleGlobalId(i);
     p.globalId(i) = id;

@@ -1,9 +1,10 @@
 //! \file CellListTest.cpp
-//! CellList::forEachNeighbor against an independent O(N^2) search: the same neighbours, each
+//! CellList<2>::forEachNeighbor against an independent O(N^2) search: the same neighbours, each
 //! exactly once, with the same (dx, dy, r); a deterministic order; the documented failures.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -28,8 +29,8 @@ struct Hit {
   bool operator<(const Hit& o) const { return j < o.j; }
 };
 
-VectorView toView(const std::vector<Point>& points) {
-  VectorView v("positions", points.size());
+VectorView<2> toView(const std::vector<Point>& points) {
+  VectorView<2> v("positions", points.size());
   auto h = Kokkos::create_mirror_view(v);
   for (size_t i = 0; i < points.size(); ++i) {
     h(i, 0) = points[i].x;
@@ -40,9 +41,9 @@ VectorView toView(const std::vector<Point>& points) {
 }
 
 // What the cell list reports for particle i, in the order it reports it.
-std::vector<Hit> cellListNeighbours(const CellList& list, int i, double radius) {
+std::vector<Hit> cellListNeighbours(const CellList<2>& list, int i, double radius) {
   std::vector<Hit> hits;
-  list.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) { hits.push_back({j, dx, dy, r}); });
+  list.forEachNeighbor(i, radius, [&](int j, const auto& rij, double r) { hits.push_back({j, rij[0], rij[1], r}); });
   return hits;
 }
 
@@ -100,7 +101,7 @@ std::vector<Point> awkwardCloud(double h, double x0, double y0, int cells, unsig
   return p;
 }
 
-void expectSameNeighbours(const std::vector<Point>& p, const CellList& list, double radius) {
+void expectSameNeighbours(const std::vector<Point>& p, const CellList<2>& list, double radius) {
   long long pairs = 0;
   for (int i = 0; i < static_cast<int>(p.size()); ++i) {
     std::vector<Hit> got = cellListNeighbours(list, i, radius);
@@ -130,7 +131,7 @@ TEST(CellList, MatchesBruteForceIncludingEdgeParticles) {
   };
   for (const Grid g : {Grid{0.0084, -0.3, 0.17, 1u}, Grid{0.125, 0.0, 0.0, 2u}, Grid{3.1e-3, 1.0e3, -7.7, 3u}}) {
     const std::vector<Point> p = awkwardCloud(g.h, g.x0, g.y0, 12, g.seed);
-    CellList list;
+    CellList<2> list;
     list.build(toView(p), g.h);
     ASSERT_EQ(list.size(), static_cast<int>(p.size()));
     EXPECT_EQ(list.cellSize(), g.h);
@@ -148,7 +149,7 @@ TEST(CellList, MatchesBruteForceOnDegenerateBoxes) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Point> line;
   for (int k = 0; k < 200; ++k) line.push_back({u(rng), 0.25});
-  CellList list;
+  CellList<2> list;
   list.build(toView(line), 0.05);
   expectSameNeighbours(line, list, 0.05);
   expectSameNeighbours(line, list, 0.01);
@@ -167,7 +168,7 @@ TEST(CellList, MatchesBruteForceOnDegenerateBoxes) {
 //! sequence for a small radius is the sub-sequence of the one for the full radius.
 TEST(CellList, OrderIsDeterministic) {
   const std::vector<Point> p = awkwardCloud(0.0084, -0.3, 0.17, 10, 5u);
-  CellList first, second;
+  CellList<2> first, second;
   first.build(toView(p), 0.0084);
   second.build(toView(p), 0.0084);
   for (int i = 0; i < static_cast<int>(p.size()); ++i) {
@@ -188,8 +189,8 @@ TEST(CellList, OrderIsDeterministic) {
 //! its cell and querying again reports the new offset without a rebuild.
 TEST(CellList, SeesPositionsAsTheyAreWhenQueried) {
   const std::vector<Point> p = {{0.0, 0.0}, {0.5, 0.0}, {0.9, 0.9}};
-  VectorView v = toView(p);
-  CellList list;
+  VectorView<2> v = toView(p);
+  CellList<2> list;
   list.build(v, 1.0);
   auto h = Kokkos::create_mirror_view(v);
   Kokkos::deep_copy(h, v);
@@ -206,12 +207,12 @@ TEST(CellList, SeesPositionsAsTheyAreWhenQueried) {
 //! The block walk is reached by building the same positions with no query particle.
 TEST(CellList, CandidatesGiveTheBlockWalkInItsOrder) {
   const std::vector<Point> p = awkwardCloud(0.0084, -0.3, 0.17, 10, 11u);
-  const VectorView v = toView(p);
+  const VectorView<2> v = toView(p);
   const int n = static_cast<int>(p.size());
   trimps::GlobalIdView key("key", n);
   Kokkos::parallel_for(
       trimps::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) { key(i) = (7919LL * i) % 10007; });
-  CellList queries, blocks;
+  CellList<2> queries, blocks;
   queries.build(v, 0.0084, n, key);
   blocks.build(v, 0.0084, 0, key);
   long long pairs = 0;
@@ -236,8 +237,8 @@ TEST(CellList, CandidatesGiveTheBlockWalkInItsOrder) {
 //! within 0.5 h of the new positions: they were within 0.5 h + 2 x 0.15 h < h at the build.
 TEST(CellList, FindsCloseNeighboursAfterParticlesMove) {
   std::vector<Point> p = awkwardCloud(0.0084, -0.3, 0.17, 10, 13u);
-  VectorView v = toView(p);
-  CellList list;
+  VectorView<2> v = toView(p);
+  CellList<2> list;
   list.build(v, 0.0084);
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> d(-0.1 * 0.0084, 0.1 * 0.0084);
@@ -254,7 +255,7 @@ TEST(CellList, FindsCloseNeighboursAfterParticlesMove) {
 TEST(CellList, RejectsNonFinitePositionsAndBadCellSize) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  CellList list;
+  CellList<2> list;
   EXPECT_THROW(list.build(toView({{0.0, 0.0}, {nan, 1.0}}), 0.1), std::runtime_error);
   EXPECT_THROW(list.build(toView({{0.0, 0.0}, {1.0, inf}}), 0.1), std::runtime_error);
   EXPECT_THROW(list.build(toView({{-inf, 0.0}, {1.0, 1.0}}), 0.1), std::runtime_error);
@@ -267,7 +268,7 @@ TEST(CellList, RejectsNonFinitePositionsAndBadCellSize) {
 //! while both members still see a third particle at the same offset.
 TEST(CellList, SkipsCoincidentPairs) {
   const std::vector<Point> p = {{0.3, 0.4}, {0.3, 0.4}, {0.35, 0.4}};
-  CellList list;
+  CellList<2> list;
   list.build(toView(p), 0.1);
   for (int i : {0, 1}) {
     const std::vector<Hit> hits = cellListNeighbours(list, i, 0.1);
@@ -285,11 +286,87 @@ TEST(CellList, SkipsCoincidentPairs) {
 
 //! An empty set builds and has no particles; a single particle has no neighbours.
 TEST(CellList, HandlesEmptyAndSingleParticleSets) {
-  CellList list;
-  EXPECT_NO_THROW(list.build(VectorView("empty", 0), 0.1));
+  CellList<2> list;
+  EXPECT_NO_THROW(list.build(VectorView<2>("empty", 0), 0.1));
   EXPECT_EQ(list.size(), 0);
   list.build(toView({{1.0, 2.0}}), 0.1);
   EXPECT_TRUE(cellListNeighbours(list, 0, 0.1).empty());
+}
+
+//! In 3D: the neighbour set of every particle of a random cloud with particles on cell faces,
+//! edges and corners equals the brute-force set, with bitwise equal r_ij and r (formed the same
+//! way: dx dx + dy dy + dz dz, then sqrt), for the owned-and-ghost build with a sort key too; and the
+//! order is the same whatever the particles' local numbering.
+TEST(CellList, ThreeDimensionsMatchBruteForce) {
+  const double h = 0.1 * (1.0 + 1.0 / 7.0), x0 = 0.3, y0 = -0.2, z0 = 1.1;
+  const int cells = 5;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::array<double, 3>> p;
+  for (int k = 0; k < 600; ++k)
+    p.push_back({x0 + cells * h * unit(rng), y0 + cells * h * unit(rng), z0 + cells * h * unit(rng)});
+  for (int a = 0; a <= cells; ++a) {
+    for (int b = 0; b <= cells; b += 2) {
+      p.push_back({x0 + a * h, y0 + b * h, z0 + cells * h * unit(rng)});  // on cell edges along z
+      p.push_back({x0 + cells * h * unit(rng), y0 + a * h, z0 + b * h});  // along x
+      p.push_back({x0 + a * h, y0 + b * h, z0 + a * h});                  // on corners
+    }
+  }
+  const int n = static_cast<int>(p.size());
+  VectorView<3> v("positions", n);
+  trimps::GlobalIdView key("key", n);
+  {
+    auto hv = Kokkos::create_mirror_view(v);
+    auto hk = Kokkos::create_mirror_view(key);
+    for (int i = 0; i < n; ++i) {
+      for (int d = 0; d < 3; ++d) hv(i, d) = p[i][d];
+      hk(i) = 1000 + i;
+    }
+    Kokkos::deep_copy(v, hv);
+    Kokkos::deep_copy(key, hk);
+  }
+  for (const double radius : {0.35 * h, 0.8 * h, h}) {
+    for (const bool withCandidates : {false, true}) {
+      CellList<3> list;
+      list.build(v, h, n - 50, key, withCandidates);  // the last 50 are ghosts: binned, not queried
+      ASSERT_EQ(list.size(), n - 50);
+      long long pairs = 0;
+      for (int i = 0; i < n - 50; ++i) {
+        std::vector<std::tuple<int, double, double, double, double>> got, want;
+        list.forEachNeighbor(i, radius,
+                             [&](int j, const auto& rij, double r) { got.emplace_back(j, rij[0], rij[1], rij[2], r); });
+        for (int j = 0; j < n; ++j) {
+          if (j == i) continue;
+          const double dx = p[j][0] - p[i][0], dy = p[j][1] - p[i][1], dz = p[j][2] - p[i][2];
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 > 0.0 && r2 < radius * radius) want.emplace_back(j, dx, dy, dz, std::sqrt(r2));
+        }
+        std::sort(got.begin(), got.end());
+        ASSERT_EQ(got, want) << "particle " << i << ", radius " << radius;
+        pairs += static_cast<long long>(want.size());
+      }
+      EXPECT_GT(pairs, 100);
+    }
+  }
+  // The 27 cells around a particle at a cell's centre: its block must reach every one of them. A
+  // particle 0.55 h from it along each axis that differs (so in each of the 26 neighbouring cells,
+  // at most 0.55 sqrt(3) h = 0.95 h away) is seen by a query of radius h.
+  std::vector<std::array<double, 3>> block;
+  const double centre = 2.5 * h;
+  for (int c = -1; c <= 1; ++c)
+    for (int b = -1; b <= 1; ++b)
+      for (int a = -1; a <= 1; ++a)
+        block.push_back({centre + 0.55 * a * h, centre + 0.55 * b * h, centre + 0.55 * c * h});
+  VectorView<3> bv("block", block.size());
+  auto hb = Kokkos::create_mirror_view(bv);
+  for (size_t i = 0; i < block.size(); ++i)
+    for (int d = 0; d < 3; ++d) hb(i, d) = block[i][d];
+  Kokkos::deep_copy(bv, hb);
+  CellList<3> list;
+  list.build(bv, h);
+  int seen = 0;
+  list.forEachNeighbor(13, h, [&](int, const auto&, double) { ++seen; });  // 13: the centre
+  EXPECT_EQ(seen, 26);
 }
 
 }  // namespace

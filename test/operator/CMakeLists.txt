@@ -4,7 +4,7 @@
 set(operator_test_sources
   LaplacianTest.cpp PressureGradientTest.cpp PoissonSourceTest.cpp NumberDensityTest.cpp
   CollisionTest.cpp ExplicitUpdateTest.cpp GradientCorrectionTest.cpp
-  HigherOrderLaplacianTest.cpp ErrorCompensationTest.cpp
+  HigherOrderLaplacianTest.cpp ErrorCompensationTest.cpp ThreeDimensionsTest.cpp
   SurfaceAsymmetryTest.cpp DynamicStabilizationTest.cpp ParticleShiftingTest.cpp)
 trimps_add_gtest(test_operator
   SOURCES ${operator_test_sources}

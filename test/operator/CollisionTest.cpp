@@ -25,10 +25,10 @@ struct Outcome {
 };
 
 Outcome collide(const Cloud& cloud, double collisionRadius, double e, double dt) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, collisionRadius);
-  VectorView change("velocityChange", cloud.size());
+  VectorView<2> change("velocityChange", cloud.size());
   const int n = applyCollisions(list, collisionRadius, e, dt, p.kind, p.velocity, p.position, change);
   return {n, toHost(p.velocity), toHost(p.position)};
 }

@@ -30,10 +30,10 @@ struct Stabilized {
 };
 
 Stabilized stabilize(const Cloud& cloud, double distance, double dt, double cellSize) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, cellSize);
-  VectorView displacement("displacement", cloud.size());
+  VectorView<2> displacement("displacement", cloud.size());
   Stabilized s;
   s.pairs = applyDynamicStabilization(list, distance, dt, p.kind, p.velocity, p.position, displacement);
   s.position = toHost(p.position);

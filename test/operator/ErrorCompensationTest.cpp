@@ -24,8 +24,8 @@ using namespace trimps::testing;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<double> rateOf(const Cloud& cloud, const LatticeConstants& k) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView rate("rate", cloud.size());
   numberDensityRate(list, k, p.velocity, p.kind, rate);
@@ -47,7 +47,7 @@ TEST(NumberDensityRate, IsPositiveForUniformCompression) {
     cloud.u[i] = -e * (cloud.x[i] - xc);
     cloud.v[i] = -e * (cloud.y[i] - yc);
   }
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const std::vector<double> rate = rateOf(cloud, k);
   const double S = (4.0 + 4.0 / std::sqrt(2.0) + 4.0 / 2.0) / l0;
   const double expected = e * k.radius * S;
@@ -88,7 +88,7 @@ TEST(NumberDensityRate, MatchesBruteForceOnJitteredParticles) {
   }
   ASSERT_GT(dummies, 0);
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const std::vector<double> rate = rateOf(cloud, k);
     for (int i = 0; i < cloud.size(); ++i) {
       if (!carriesPressure(cloud.kind[i])) {
@@ -125,7 +125,7 @@ struct EcsCase {
 //!    costs a factor 50 of relative accuracy).
 TEST(ErrorCompensation, VanishesWithoutErrorAndPushesTowardsPressureMaximum) {
   const double l0 = 0.004, rho = 1000.0, dt = 2e-4;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const double n0 = k.numberDensity;
   const std::vector<EcsCase> cases = {
       {n0, 0.0},          // 0: exact state
@@ -165,15 +165,15 @@ TEST(ErrorCompensation, VanishesWithoutErrorAndPushesTowardsPressureMaximum) {
 TEST(ErrorCompensation, ReinforcesTheHigherOrderSourceOfACompressedCompressingBlock) {
   const double l0 = 0.004, rho = 1000.0, dt = 1e-3, e = 1.5;
   const int side = 11;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud;
   cloud.addBlock(side, side, 0.97 * l0, 0.0, 0.0, kFluid);
   for (int i = 0; i < cloud.size(); ++i) {
     cloud.u[i] = -e * (cloud.x[i] - 5 * l0);
     cloud.v[i] = -e * (cloud.y[i] - 5 * l0);
   }
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView n("n", cloud.size()), rate("rate", cloud.size()), source("source", cloud.size());
   // n by brute force (the kernel is tested in NumberDensityTest)

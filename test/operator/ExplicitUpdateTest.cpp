@@ -38,8 +38,8 @@ TEST(ExplicitUpdate, PredictionMovesFluidOnly) {
   const Cloud c = mixedCloud(1);
   const double dt = 1e-3, gx = 0.5, gy = -9.81;
   const std::vector<Vec2> acc = randomVectors(c.size(), 2, 3.0);
-  ParticleSet p = toParticles(c);
-  predictVelocityAndPosition(dt, toView(acc), gx, gy, p.kind, p.velocity, p.position);
+  ParticleSet<2> p = toParticles(c);
+  predictVelocityAndPosition(dt, toView(acc), trimps::SpaceVector<2>{{gx, gy}}, p.kind, p.velocity, p.position);
   const std::vector<Vec2> u = toHost(p.velocity), r = toHost(p.position);
   for (int i = 0; i < c.size(); ++i) {
     if (c.kind[i] == kFluid) {
@@ -65,7 +65,7 @@ TEST(ExplicitUpdate, CorrectionMovesFluidOnly) {
   const Cloud c = mixedCloud(3);
   const double dt = 2e-3, rho = 1000.0;
   const std::vector<Vec2> grad = randomVectors(c.size(), 4, 1e4);
-  ParticleSet p = toParticles(c);
+  ParticleSet<2> p = toParticles(c);
   correctVelocityAndPosition(dt, rho, toView(grad), p.kind, p.velocity, p.position);
   const std::vector<Vec2> u = toHost(p.velocity), r = toHost(p.position);
   for (int i = 0; i < c.size(); ++i) {
@@ -92,7 +92,7 @@ TEST(ExplicitUpdate, MaximumFluidSpeedIgnoresWalls) {
   c.add(1, 0, kFluid, -1.0, 0.5);
   c.add(2, 0, kWall, 100.0, 0.0);
   c.add(3, 0, kDummy, 0.0, -50.0);
-  ParticleSet p = toParticles(c);
+  ParticleSet<2> p = toParticles(c);
   EXPECT_NEAR(maximumFluidSpeed(p.velocity, p.kind), 5.0, 1e-15);
 }
 

@@ -41,10 +41,10 @@ struct Corrected {
 };
 
 Corrected correctionOf(const Cloud& cloud, const LatticeConstants& k, double floor = kFloor) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
-  SymmetricTensorView c("correction", cloud.size());
+  SymmetricTensorView<2> c("correction", cloud.size());
   Corrected out;
   out.fallbacks = correctiveMatrix(list, k, floor, p.kind, c);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c);
@@ -56,14 +56,14 @@ Corrected correctionOf(const Cloud& cloud, const LatticeConstants& k, double flo
 //! withCorrection is set (correctiveMatrix of the same neighbour list, default floor).
 std::vector<Vec2> gradientOf(const Cloud& cloud, const LatticeConstants& k, GradientModel model,
                              const std::vector<double>& pressure, bool withCorrection) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView work("work", cloud.size()), minimum("minimum", cloud.size());
-  VectorView gradient("gradient", cloud.size());
-  SymmetricTensorView correction;
+  VectorView<2> gradient("gradient", cloud.size());
+  SymmetricTensorView<2> correction;
   if (withCorrection) {
-    correction = SymmetricTensorView("correction", cloud.size());
+    correction = SymmetricTensorView<2>("correction", cloud.size());
     correctiveMatrix(list, k, kFloor, p.kind, correction);
   }
   pressureGradient(model, CmpsMinimum::Global, list, k, false, toView(pressure), p.kind, work, minimum, gradient,
@@ -101,7 +101,7 @@ TEST(GradientCorrection, IsDTimesIdentityOnFullLatticeInterior) {
   for (double& p : pressure) p = random(rng);
   double worst = 0.0;
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const int reach = static_cast<int>(std::ceil(reOverL0));
     const Corrected c = correctionOf(cloud, k);
     EXPECT_EQ(c.fallbacks, 0) << "r_e = " << reOverL0;
@@ -152,7 +152,7 @@ TEST(GradientCorrection, DifferenceFormWithCorrectionIsExactForLinearFieldsOnJit
     cloud.jitter(jitter * l0, rng);
     std::vector<double> pressure(cloud.size());
     for (int i = 0; i < cloud.size(); ++i) pressure[i] = p0 + gx * cloud.x[i] + gy * cloud.y[i];
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const Corrected c = correctionOf(cloud, k);
     const std::vector<Vec2> corrected = gradientOf(cloud, k, GradientModel::Difference, pressure, true);
     const std::vector<Vec2> plain = gradientOf(cloud, k, GradientModel::Difference, pressure, false);
@@ -216,7 +216,7 @@ TEST(GradientCorrection, CollinearNeighboursFallBackToTheLatticeMatrix) {
   expectedFallback.push_back(cloud.add(0.0, 0.3, kFluid));
   expectedFallback.push_back(cloud.add(0.7 * l0, 0.3 + 0.7 * l0, kWall));  // a fluid-wall pair
   expectedFallback.push_back(cloud.add(0.5, 0.5, kFluid));                 // alone
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const Corrected c = correctionOf(cloud, k);
   EXPECT_EQ(c.fallbacks, static_cast<int>(expectedFallback.size()));
   EXPECT_EQ(c.fallbacks, 17);
@@ -285,7 +285,7 @@ TEST(GradientCorrection, BreaksMomentumConservationOfCmps) {
     std::vector<double> pressure(cloud.size());
     for (double& p : pressure) p = random(rng);
     for (const double reOverL0 : {2.1, 3.1}) {
-      const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+      const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
       auto ratio = [&](GradientModel model, bool gc) {
         const std::vector<Vec2> g = gradientOf(cloud, k, model, pressure, gc);
         double sx = 0.0, sy = 0.0, total = 0.0;

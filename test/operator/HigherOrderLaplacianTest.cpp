@@ -69,12 +69,12 @@ LatticeSums bruteForceLatticeSums(double l0, double re) {
 TEST(HigherOrderLaplacian, LatticeSumMatchesBruteForce) {
   for (const double l0 : {0.004, 0.01}) {
     for (const double reOverL0 : {2.1, 2.5, 3.1}) {
-      const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+      const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
       const LatticeSums s = bruteForceLatticeSums(l0, k.radius);
       EXPECT_NEAR(k.higherOrderSum, s.higherOrder, 1e-13 * s.higherOrder) << "l0 " << l0 << ", r_e " << reOverL0;
     }
     const double hand = 2.1 * (4.0 + 4.0 / std::pow(2.0, 1.5) + 4.0 / 8.0) / (l0 * l0);
-    EXPECT_NEAR(computeLatticeConstants(l0, 2.1 * l0).higherOrderSum, hand, 1e-13 * hand);
+    EXPECT_NEAR(computeLatticeConstants(2, l0, 2.1 * l0).higherOrderSum, hand, 1e-13 * hand);
   }
 }
 
@@ -90,14 +90,14 @@ struct HlSystem {
 HlSystem assembleBlock(int side, double l0, const MpsParameters& parameters) {
   HlSystem h;
   h.cloud.addBlock(side, side, l0, -0.5 * (side - 1) * l0 + 0.3 * l0, -0.5 * (side - 1) * l0 - 0.2 * l0, kFluid);
-  ParticleSet particles = toParticles(h.cloud);
+  ParticleSet<2> particles = toParticles(h.cloud);
   std::vector<int> ring(h.cloud.size(), 0);
   for (int i = 0; i < h.cloud.size(); ++i) {
     const int a = i % side, b = i / side;
     ring[i] = a == 0 || b == 0 || a == side - 1 || b == side - 1;
   }
   Kokkos::deep_copy(particles.freeSurface, toView(ring));
-  CellList list;
+  CellList<2> list;
   list.build(particles.position, parameters.largestRadius());
   auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
   std::vector<long long> ids(h.cloud.size());
@@ -141,7 +141,7 @@ void applyRows(const HlSystem& h, const std::vector<double>& q, std::vector<doub
 MpsParameters parametersFor(double l0, double reOverL0, double c) {
   MpsParameters p;
   p.spacing = l0;
-  p.numberDensityKernel = computeLatticeConstants(l0, reOverL0 * l0);
+  p.numberDensityKernel = computeLatticeConstants(2, l0, reOverL0 * l0);
   p.gradientKernel = p.numberDensityKernel;
   p.laplacianKernel = p.numberDensityKernel;
   p.higherOrderLaplacianCoefficient = c;
@@ -213,15 +213,15 @@ TEST(HigherOrderLaplacian, HsDivergenceOverestimatesALinearVelocityByTheLatticeF
   const int side = 13;
   const double gxx = -1.3, gxy = 0.7, gyx = -2.1, gyy = 0.4;  // tr G = -0.9
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     Cloud cloud;
     cloud.addBlock(side, side, l0, -0.02, 0.03, kFluid);
     for (int i = 0; i < cloud.size(); ++i) {
       cloud.u[i] = gxx * cloud.x[i] + gxy * cloud.y[i];
       cloud.v[i] = gyx * cloud.x[i] + gyy * cloud.y[i];
     }
-    ParticleSet particles = toParticles(cloud);
-    CellList list;
+    ParticleSet<2> particles = toParticles(cloud);
+    CellList<2> list;
     list.build(particles.position, k.radius);
     ScalarView rate("rate", cloud.size());
     numberDensityRate(list, k, particles.velocity, particles.kind, rate);
@@ -271,10 +271,10 @@ TEST(HigherOrderLaplacian, EqualsHsDivergenceOfMpsGradientOnTheLattice) {
       const double x = cloud.x[i], y = cloud.y[i];
       p[i] = qa * x * x + qb * x * y + qc * y * y + qd * x + qe * y;
     }
-    ParticleSet particles = toParticles(cloud);
-    CellList list;
+    ParticleSet<2> particles = toParticles(cloud);
+    CellList<2> list;
     list.build(particles.position, k.radius);
-    VectorView gradient("gradient", cloud.size());
+    VectorView<2> gradient("gradient", cloud.size());
     pressureGradientDifference(list, k, toView(p), particles.kind, gradient);
     ScalarView rate("rate", cloud.size());
     numberDensityRate(list, k, gradient, particles.kind, rate);

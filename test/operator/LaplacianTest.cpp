@@ -39,8 +39,8 @@ std::vector<double> sample(const Cloud& cloud, const Quadratic& q) {
 }
 
 std::vector<double> laplacianOf(const Cloud& cloud, const LatticeConstants& k, const std::vector<double>& phi) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView out("laplacian", cloud.size());
   laplacianOfScalar(list, k, toView(phi), out);
@@ -62,7 +62,7 @@ TEST(Laplacian, ExactForQuadraticsOnInteriorLatticeParticles) {
   const Quadratic paraboloid{1, 0, 1, 0, 0, 0};
   const Quadratic general{3.0, -1.7, 0.8, 2.0, -5.0, 1.0};
   for (const double reOverL0 : {2.1, 3.1, 4.0}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const int reach = static_cast<int>(std::ceil(reOverL0));
     for (const Quadratic& q : {paraboloid, general}) {
       const std::vector<double> phi = sample(cloud, q);
@@ -100,7 +100,7 @@ struct ErrorStatistics {
 ErrorStatistics jitteredLaplacianErrors(double reOverL0, double amplitudeOverL0, int realisations, std::mt19937& rng) {
   const double l0 = 0.01;
   const int side = 17;
-  const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
   const int reach = static_cast<int>(std::ceil(reOverL0)) + 1;  // + 1: jitter may pull a site out
   ErrorStatistics stats;
   int samples = 0;
@@ -109,8 +109,8 @@ ErrorStatistics jitteredLaplacianErrors(double reOverL0, double amplitudeOverL0,
     lattice.addBlock(side, side, l0, 0.0, 0.0, kFluid);
     Cloud cloud = lattice;
     cloud.jitter(amplitudeOverL0 * l0, rng);
-    ParticleSet p = toParticles(cloud);
-    CellList list;
+    ParticleSet<2> p = toParticles(cloud);
+    CellList<2> list;
     list.build(p.position, k.radius);
     ScalarView phi("phi", cloud.size()), out("laplacian", cloud.size());
     auto phiHost = Kokkos::create_mirror_view(phi);
@@ -177,7 +177,7 @@ TEST(Laplacian, ConstantFieldHasZeroLaplacianEverywhere) {
   cloud.addBlock(9, 7, 0.004, 0.0, 0.0, kFluid);
   std::mt19937 rng(3);
   cloud.jitter(0.001, rng);
-  const LatticeConstants k = computeLatticeConstants(0.004, 3.1 * 0.004);
+  const LatticeConstants k = computeLatticeConstants(2, 0.004, 3.1 * 0.004);
   const std::vector<double> lap = laplacianOf(cloud, k, std::vector<double>(cloud.size(), 1234.5));
   for (double v : lap) EXPECT_EQ(v, 0.0);
 }
@@ -195,17 +195,17 @@ TEST(Laplacian, ViscousAccelerationOfPolynomialVelocityFields) {
   cloud.addBlock(side, side, l0, 0.1, 0.2, kFluid);
   for (int a = 0; a < side; ++a) cloud.kind[a] = kWall;  // bottom row wall
   cloud.kind[side * side - 1] = kDummy;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const Quadratic qu{1.5, 0.3, -0.2, 1.0, 2.0, 0.1}, qv{-0.4, 2.0, 2.2, -3.0, 0.5, 0.0};
   std::vector<Vec2> u(cloud.size()), linear(cloud.size());
   for (int i = 0; i < cloud.size(); ++i) {
     u[i] = {qu(cloud.x[i], cloud.y[i]), qv(cloud.x[i], cloud.y[i])};
     linear[i] = {0.5 + 2.0 * cloud.x[i] - cloud.y[i], -1.0 + 0.3 * cloud.x[i] + 4.0 * cloud.y[i]};
   }
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
-  VectorView acc("acceleration", cloud.size());
+  VectorView<2> acc("acceleration", cloud.size());
   viscousAcceleration(list, k, nu, toView(u), p.kind, acc);
   const std::vector<Vec2> a = toHost(acc);
   viscousAcceleration(list, k, nu, toView(linear), p.kind, acc);

@@ -14,6 +14,9 @@
 
 namespace trimps::testing {
 
+//! The clouds here are 2D (a Cloud holds x and y).
+constexpr int spaceDim = 2;
+
 constexpr int kFluid = kindCode(ParticleKind::Fluid);
 constexpr int kWall = kindCode(ParticleKind::Wall);
 constexpr int kDummy = kindCode(ParticleKind::Dummy);
@@ -86,8 +89,8 @@ inline Cloud tank(int width, int depth, int wallAbove, double l0) {
 }
 
 //! A particle set holding the cloud (positions, velocities, kinds; other fields zero).
-inline ParticleSet toParticles(const Cloud& c) {
-  ParticleSet p(c.size());
+inline ParticleSet<2> toParticles(const Cloud& c) {
+  ParticleSet<2> p(c.size());
   auto position = Kokkos::create_mirror_view(p.position);
   auto velocity = Kokkos::create_mirror_view(p.velocity);
   auto kind = Kokkos::create_mirror_view(p.kind);
@@ -137,15 +140,15 @@ struct Vec2 {
   double x, y;
 };
 
-inline std::vector<Vec2> toHost(const VectorView& v) {
+inline std::vector<Vec2> toHost(const VectorView<2>& v) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
   std::vector<Vec2> out(h.extent(0));
   for (size_t i = 0; i < out.size(); ++i) out[i] = {h(i, 0), h(i, 1)};
   return out;
 }
 
-inline VectorView toView(const std::vector<Vec2>& values) {
-  VectorView v("vectors", values.size());
+inline VectorView<2> toView(const std::vector<Vec2>& values) {
+  VectorView<2> v("vectors", values.size());
   auto h = Kokkos::create_mirror_view(v);
   for (size_t i = 0; i < values.size(); ++i) {
     h(i, 0) = values[i].x;

@@ -17,8 +17,8 @@ using namespace trimps;
 using namespace trimps::testing;
 
 std::vector<double> numberDensityOf(const Cloud& cloud, double radius) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, radius);
   ScalarView n("n", cloud.size());
   computeNumberDensity(list, radius, n);
@@ -35,7 +35,7 @@ TEST(NumberDensity, InteriorLatticeParticleHasReferenceNumberDensity) {
   Cloud cloud;
   cloud.addBlock(side, side, l0, 0.31, -0.07, kFluid);
   for (const double reOverL0 : {2.1, 3.1, 4.0}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const int reach = static_cast<int>(std::ceil(reOverL0));
     const std::vector<double> n = numberDensityOf(cloud, k.radius);
     for (int b = reach; b < side - reach; ++b)
@@ -72,7 +72,7 @@ TEST(FreeSurface, FlagsOuterRingOfBlockOnly) {
   const int nx = 12, ny = 10;
   Cloud cloud;
   cloud.addBlock(nx, ny, l0, 0.0, 0.0, kFluid);
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   ScalarView n = toView(numberDensityOf(cloud, k.radius));
   IntView flags("freeSurface", cloud.size());
   const int count = detectFreeSurface(n, toParticles(cloud).kind, k.numberDensity, 0.97, flags);
@@ -97,7 +97,7 @@ TEST(FreeSurface, NeverFlagsDummiesAndOnlyTheTopOfATank) {
   const double l0 = 0.004;
   const int width = 8, depth = 6;
   const Cloud cloud = tank(width, depth, 0, l0);
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const std::vector<double> nHost = numberDensityOf(cloud, k.radius);
   IntView flags("freeSurface", cloud.size());
   const int count = detectFreeSurface(toView(nHost), toParticles(cloud).kind, k.numberDensity, 0.97, flags);

@@ -36,10 +36,10 @@ struct Shifted {
 
 Shifted shift(const Cloud& cloud, const LatticeConstants& k, double l0, double dt, const std::vector<int>& surface,
               double limit = kLimit) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
-  VectorView dr("shift", cloud.size()), du("velocityChange", cloud.size());
+  VectorView<2> dr("shift", cloud.size()), du("velocityChange", cloud.size());
   Shifted s;
   s.report =
       shiftParticles(list, k, l0, kCoefficient, limit, dt, p.kind, toView(surface), p.velocity, p.position, dr, du);
@@ -91,7 +91,7 @@ TEST(ParticleShifting, ZeroOnAPerfectLatticeInterior) {
   const double l0 = 0.01, dt = 1e-3;
   const int side = 15;
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     Cloud cloud;
     cloud.addBlock(side, side, l0, 0.02, 0.03, kFluid);
     for (int i = 0; i < cloud.size(); ++i) {
@@ -130,7 +130,7 @@ TEST(ParticleShifting, ZeroOnAPerfectLatticeInterior) {
 TEST(ParticleShifting, MovesADisplacedParticleBackTowardsItsSite) {
   const double l0 = 0.01, dt = 1e-3;
   const int side = 11;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud;
   cloud.addBlock(side, side, l0, 0.0, 0.0, kFluid);
   const int centre = (side / 2) * side + side / 2;
@@ -167,7 +167,7 @@ TEST(ParticleShifting, MovesADisplacedParticleBackTowardsItsSite) {
 //! coefficient is one product; dt is small enough that nothing reaches the cap, checked).
 TEST(ParticleShifting, ScalesWithTheSpeedAndIsZeroAtRest) {
   const double l0 = 0.01, dt = 2e-4;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud;
   cloud.addBlock(12, 12, l0, 0.0, 0.0, kFluid);
   std::mt19937 rng(41);
@@ -215,7 +215,7 @@ TEST(ParticleShifting, ScalesWithTheSpeedAndIsZeroAtRest) {
 TEST(ParticleShifting, MatchesTheDefinitionAndIsTangentialNearTheSurface) {
   const double l0 = 0.01, dt = 1e-3;
   const int nx = 14, ny = 10;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud;
   cloud.addBlock(nx, ny, l0, 0.0, 0.0, kFluid);
   std::mt19937 rng(43);
@@ -272,7 +272,7 @@ TEST(ParticleShifting, MatchesTheDefinitionAndIsTangentialNearTheSurface) {
 TEST(ParticleShifting, HasNoNormalComponentAtAFlatFreeSurface) {
   const double l0 = 0.01, dt = 1e-3;
   const int nx = 21, ny = 10;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud;
   cloud.addBlock(nx, ny, l0, 0.05, 0.0, kFluid);
   for (int i = 0; i < cloud.size(); ++i) cloud.u[i] = 1.0;
@@ -329,7 +329,7 @@ TEST(ParticleShifting, VelocityCorrectionIsExactForALinearFieldOnALattice) {
   const std::vector<std::pair<double, double>> walls = {{5.5, 5.5},  {8.5, 7.5}, {10.5, 10.5}, {6.5, 11.5},
                                                         {11.5, 5.5}, {4.5, 8.5}, {12.5, 9.5},  {8.5, 12.5}};
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     Cloud cloud = latticeWithInterstitialWalls(side, side, l0, 0.03, 0.02, walls);
     for (int i = 0; i < cloud.size(); ++i) {
       cloud.u[i] = gxx * cloud.x[i] + gxy * cloud.y[i];
@@ -374,7 +374,7 @@ TEST(ParticleShifting, VelocityCorrectionIsExactOnAOneSidedLattice) {
   const double l0 = 0.01, dt = 1e-3;
   const int nx = 15, ny = 8;
   const double gxx = 3.0, gxy = -1.2, gyx = 2.1, gyy = 1.0;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Cloud cloud = latticeWithInterstitialWalls(nx, ny, l0, 0.03, 0.02, {{7.5, 6.5}});
   for (int i = 0; i < cloud.size(); ++i) {
     cloud.u[i] = gxx * cloud.x[i] + gxy * cloud.y[i];

@@ -30,12 +30,12 @@ const Shell kShells21[] = {{1.0, 4}, {std::sqrt(2.0), 4}, {2.0, 4}};
 
 struct Scene {
   Cloud cloud;
-  ParticleSet particles;
-  CellList list;
+  ParticleSet<2> particles;
+  CellList<2> list;
 };
 
 Scene build(const Cloud& cloud, double cellSize) {
-  Scene s{cloud, toParticles(cloud), CellList()};
+  Scene s{cloud, toParticles(cloud), CellList<2>()};
   s.list.build(s.particles.position, cellSize);
   return s;
 }
@@ -56,7 +56,7 @@ TEST(PoissonSource, HigherOrderSourceOfUniformCompressionIsNegative) {
     cloud.u[i] = -A * (cloud.x[i] - xc);
     cloud.v[i] = -A * (cloud.y[i] - yc);
   }
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Scene s = build(cloud, k.radius);
   ScalarView source("source", cloud.size());
   sourceHigherOrder(s.list, k, rho, dt, s.particles.velocity, s.particles.kind, source);
@@ -92,7 +92,7 @@ TEST(PoissonSource, HigherOrderSourceMatchesBruteForce) {
     const int r = kindOf(rng);
     cloud.kind[i] = r < 6 ? kFluid : (r < 8 ? kWall : kDummy);
   }
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   Scene s = build(cloud, k.radius);
   ScalarView source("source", cloud.size());
   sourceHigherOrder(s.list, k, rho, dt, s.particles.velocity, s.particles.kind, source);
@@ -130,7 +130,7 @@ TEST(PoissonSource, HigherOrderSourceVanishesForRigidMotion) {
     rotation.u[i] = -omega * (rotation.y[i] - yc);
     rotation.v[i] = omega * (rotation.x[i] - xc);
   }
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   double shellSum = 0.0;
   for (const Shell& sh : kShells21) shellSum += sh.count * 2.1 / sh.distance;
   const double compressionScale = rho * omega / (k.numberDensity * dt) * shellSum;
@@ -163,7 +163,7 @@ double handNumberDensity(double a) {
 //! particles get s = 0.
 TEST(PoissonSource, MpsSourceSignFollowsCompression) {
   const double l0 = 0.004, rho = 1000.0, dt = 1e-3;
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   const double n0 = handNumberDensity(1.0);
   ASSERT_NEAR(k.numberDensity, n0, 1e-13 * n0);
   for (const double a : {0.95, 1.04}) {
@@ -205,9 +205,9 @@ void randomFluidVelocities(Cloud& cloud, std::mt19937& rng) {
 MpsParameters sourceParameters(double l0, double numberDensityRadius, double laplacianRadius) {
   MpsParameters parameters;
   parameters.spacing = l0;
-  parameters.numberDensityKernel = computeLatticeConstants(l0, numberDensityRadius * l0);
+  parameters.numberDensityKernel = computeLatticeConstants(2, l0, numberDensityRadius * l0);
   parameters.gradientKernel = parameters.numberDensityKernel;
-  parameters.laplacianKernel = computeLatticeConstants(l0, laplacianRadius * l0);
+  parameters.laplacianKernel = computeLatticeConstants(2, l0, laplacianRadius * l0);
   return parameters;
 }
 

@@ -40,11 +40,11 @@ struct GradientResult {
 
 GradientResult gradientOf(const Cloud& cloud, const LatticeConstants& k, GradientModel model, CmpsMinimum variant,
                           bool clamp, const std::vector<double>& pressure) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView work("work", cloud.size()), minimum("minimum", cloud.size());
-  VectorView gradient("gradient", cloud.size());
+  VectorView<2> gradient("gradient", cloud.size());
   pressureGradient(model, variant, list, k, clamp, toView(pressure), p.kind, work, minimum, gradient);
   return {toHost(gradient), toHost(work), toHost(minimum)};
 }
@@ -92,7 +92,7 @@ TEST(PressureGradient, MpsAndGlobalCmpsAreExactForLinearFieldsOnLattice) {
     const char* name;
   };
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const int reach = static_cast<int>(std::ceil(reOverL0));
     for (const Variant v : {Variant{GradientModel::MPS, CmpsMinimum::Neighbourhood, "MPS"},
                             Variant{GradientModel::MPS, CmpsMinimum::Global, "MPS (cmpsMinimum ignored)"},
@@ -129,7 +129,7 @@ TEST(PressureGradient, NeighbourhoodMinimumCmpsVanishesForLinearFields) {
     maxPressure = std::max(maxPressure, pressure[i]);
   }
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     const int reach = static_cast<int>(std::ceil(reOverL0));
     const GradientResult result =
         gradientOf(cloud, k, GradientModel::CMPS, CmpsMinimum::Neighbourhood, false, pressure);
@@ -168,8 +168,8 @@ TEST(PressureGradient, MinimaMatchBruteForce) {
   cloud.kind[5] = kDummy;
   pressure[5] = -1.0e6;  // a dummy with a huge negative pressure must not count
   const double radius = 2.1 * l0;
-  ParticleSet particles = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> particles = toParticles(cloud);
+  CellList<2> list;
   list.build(particles.position, radius);
   ScalarView minimum("minimum", cloud.size());
   pressureMinimum(list, radius, toView(pressure), particles.kind, minimum);
@@ -203,7 +203,7 @@ TEST(PressureGradient, ClampUsesNonNegativePressure) {
     pressure[i] = p(rng);
     clamped[i] = std::max(pressure[i], 0.0);
   }
-  const LatticeConstants k = computeLatticeConstants(l0, 2.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 2.1 * l0);
   for (const GradientModel model : {GradientModel::MPS, GradientModel::CMPS}) {
     for (const CmpsMinimum variant : {CmpsMinimum::Neighbourhood, CmpsMinimum::Global}) {
       const GradientResult withClamp = gradientOf(cloud, k, model, variant, true, pressure);
@@ -264,7 +264,7 @@ TEST(PressureGradient, CmpsConservesMomentumOnDisorderedParticlesMpsDoesNot) {
   for (const unsigned seed : {1u, 2u, 3u}) {
     const Disordered d = disordered(seed, l0);
     for (const double reOverL0 : {2.1, 3.1}) {
-      const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+      const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
       struct Variant {
         GradientModel model;
         CmpsMinimum minimum;

@@ -36,11 +36,11 @@ struct Detection {
 };
 
 Detection detect(const Cloud& cloud, const LatticeConstants& k, double film = kFilm) {
-  ParticleSet p = toParticles(cloud);
-  CellList list;
+  ParticleSet<2> p = toParticles(cloud);
+  CellList<2> list;
   list.build(p.position, k.radius);
   ScalarView n("n", cloud.size());
-  VectorView F("F", cloud.size());
+  VectorView<2> F("F", cloud.size());
   IntView flags("flags", cloud.size());
   computeNumberDensity(list, k.radius, n);
   auxiliaryVector(list, k, F);
@@ -69,7 +69,7 @@ TEST(SurfaceAsymmetry, AuxiliaryVectorMatchesBruteForceAndItsFlatSurfaceValue) {
     std::mt19937 rng(23);
     cloud.jitter(0.25 * l0, rng);
     for (int i = 0; i < cloud.size(); i += 4) cloud.kind[i] = i % 8 ? kWall : kDummy;
-    const LatticeConstants k = computeLatticeConstants(l0, 3.1 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, 3.1 * l0);
     const Detection d = detect(cloud, k);
     for (int i = 0; i < cloud.size(); ++i) {
       double fx = 0.0, fy = 0.0, size = 0.0;
@@ -85,7 +85,7 @@ TEST(SurfaceAsymmetry, AuxiliaryVectorMatchesBruteForceAndItsFlatSurfaceValue) {
   }
   const int nx = 15, ny = 8;
   for (const double reOverL0 : {2.1, 3.1}) {
-    const LatticeConstants k = computeLatticeConstants(l0, reOverL0 * l0);
+    const LatticeConstants k = computeLatticeConstants(2, l0, reOverL0 * l0);
     Cloud block;
     block.addBlock(nx, ny, l0, 0.3, 0.1, kFluid);
     const Detection d = detect(block, k);
@@ -123,7 +123,7 @@ struct WallVerdict {
 TEST(SurfaceAsymmetry, FlagsOnlyTheTopRowOfStillWater) {
   const double l0 = 0.004;
   const int width = 16, depth = 10;
-  const LatticeConstants k = computeLatticeConstants(l0, 3.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 3.1 * l0);
   const double latticeRows[3][2] = {{0.641404, 1.0}, {0.91842, 0.254486}, {0.998243, 0.00601508}};  // n/n0, |F|/F_flat
   for (const int wallAbove : {0, 3}) {
     const Cloud cloud = tank(width, depth, wallAbove, l0);
@@ -192,7 +192,7 @@ TEST(SurfaceAsymmetry, FlagsOnlyTheTopRowOfStillWater) {
 TEST(SurfaceAsymmetry, FlagsThinFilmsEntirely) {
   const double l0 = 0.004;
   const int length = 20;
-  const LatticeConstants k = computeLatticeConstants(l0, 3.1 * l0);
+  const LatticeConstants k = computeLatticeConstants(2, l0, 3.1 * l0);
   Cloud film;
   film.addBlock(length, 2, l0, 0.0, 0.0, kFluid);
   const Detection f = detect(film, k);

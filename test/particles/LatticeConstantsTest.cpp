@@ -1,5 +1,6 @@
 //! \file LatticeConstantsTest.cpp
-//! computeLatticeConstants(l0, r_e) against lattice sums written out by hand.
+//! computeLatticeConstants(dimension, l0, r_e) against lattice sums written out by hand, on the
+//! square (2D) and the cubic (3D) lattice.
 //!
 //! On the 2D square lattice the neighbours of a particle come in shells of equal distance
 //! r = l0 sqrt(a^2 + b^2). Each shell below is listed with its squared distance (in units of l0^2)
@@ -75,7 +76,7 @@ TEST(LatticeConstants, MatchHandComputedLatticeSums) {
     const HandSums expected = handSums(c.radiusInSpacings, c.shellsInside);
     for (const double l0 : {1.0, 0.004}) {
       SCOPED_TRACE("r_e = " + std::to_string(c.radiusInSpacings) + " l0, l0 = " + std::to_string(l0));
-      const trimps::LatticeConstants k = trimps::computeLatticeConstants(l0, c.radiusInSpacings * l0);
+      const trimps::LatticeConstants k = trimps::computeLatticeConstants(2, l0, c.radiusInSpacings * l0);
       EXPECT_DOUBLE_EQ(k.radius, c.radiusInSpacings * l0);
       EXPECT_NEAR(k.numberDensity, expected.n0, kRelativeTolerance * expected.n0);
       const double lambda = expected.lambdaOverL02 * l0 * l0;
@@ -88,9 +89,9 @@ TEST(LatticeConstants, MatchHandComputedLatticeSums) {
 //! that is not a power of two (so the l0 factors really are rounded). Same tolerance argument.
 TEST(LatticeConstants, NumberDensityIsScaleFreeAndLambdaScalesWithSpacingSquared) {
   for (const double re : {2.1, 3.1, 4.0}) {
-    const trimps::LatticeConstants unit = trimps::computeLatticeConstants(1.0, re);
+    const trimps::LatticeConstants unit = trimps::computeLatticeConstants(2, 1.0, re);
     const double l0 = 0.0037;
-    const trimps::LatticeConstants scaled = trimps::computeLatticeConstants(l0, re * l0);
+    const trimps::LatticeConstants scaled = trimps::computeLatticeConstants(2, l0, re * l0);
     EXPECT_NEAR(scaled.numberDensity, unit.numberDensity, kRelativeTolerance * unit.numberDensity) << re;
     EXPECT_NEAR(scaled.lambda / (l0 * l0), unit.lambda, kRelativeTolerance * unit.lambda) << re;
   }
@@ -100,7 +101,7 @@ TEST(LatticeConstants, NumberDensityIsScaleFreeAndLambdaScalesWithSpacingSquared
 //! lambda = l0^2 (every neighbour at distance l0). Guards the lower end of the accepted range.
 TEST(LatticeConstants, RadiusJustAboveSpacingHoldsTheFourNearestNeighbours) {
   const double l0 = 0.01, re = 1.01 * l0;
-  const trimps::LatticeConstants k = trimps::computeLatticeConstants(l0, re);
+  const trimps::LatticeConstants k = trimps::computeLatticeConstants(2, l0, re);
   EXPECT_NEAR(k.numberDensity, 4 * (1.01 - 1), 1e-13);
   EXPECT_NEAR(k.lambda, l0 * l0, 1e-13 * l0 * l0);
 }
@@ -109,14 +110,61 @@ TEST(LatticeConstants, RadiusJustAboveSpacingHoldsTheFourNearestNeighbours) {
 //! holds no neighbour (r_e <= l0: the only candidates sit at r = l0, where w = 0), including NaN.
 TEST(LatticeConstants, InvalidArgumentsThrow) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(trimps::computeLatticeConstants(0.0, 2.1), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(-1.0, 2.1), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(nan, 2.1), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(1.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(1.0, 0.5), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(1.0, -2.1), std::invalid_argument);
-  EXPECT_THROW(trimps::computeLatticeConstants(1.0, nan), std::invalid_argument);
-  EXPECT_NO_THROW(trimps::computeLatticeConstants(1.0, 2.1));
+  EXPECT_THROW(trimps::computeLatticeConstants(2, 0.0, 2.1), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, -1.0, 2.1), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, nan, 2.1), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, 1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, 1.0, 0.5), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, 1.0, -2.1), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(2, 1.0, nan), std::invalid_argument);
+  EXPECT_NO_THROW(trimps::computeLatticeConstants(2, 1.0, 2.1));
+}
+
+// On the 3D cubic lattice, the shells r^2 = a^2 + b^2 + c^2 (in l0^2) and their points, counted by
+// hand: 1: (+-1,0,0) and permutations, 6; 2: (+-1,+-1,0), 3 places for the 0 x 4 signs, 12;
+// 3: (+-1,+-1,+-1), 8; 4: (+-2,0,0), 6; 5: (+-2,+-1,0), 3 places for the 0 x 2 orders x 4 signs, 24;
+// 6: (+-2,+-1,+-1), 3 places for the 2 x 8 signs, 24; (7 is no sum of three squares);
+// 8: (+-2,+-2,0), 12; 9: (+-3,0,0), 6, and (+-2,+-2,+-1), 3 x 8 = 24: 30; 10: (+-3,+-1,0), 24.
+// r_e = 2.1 l0 holds r^2 in {1, 2, 3, 4} (sqrt 5 > 2.1); r_e = 3.1 l0 holds {1, ..., 9} (sqrt 10 > 3.1).
+const std::vector<Shell> kCubicShells = {{1, 6}, {2, 12}, {3, 8}, {4, 6}, {5, 24}, {6, 24}, {8, 12}, {9, 30}};
+
+//! n0 and lambda of the cubic lattice equal the hand sums for r_e = 2.1 and 3.1 l0 (the summands
+//! are positive, at most 122 of them: 1e-13 relative is ample and a missing shell, the smallest
+//! being 6 x 0.05 = 0.3 of n0 = 14.4 at 2.1 l0, is 2 %).
+TEST(LatticeConstants, CubicLatticeMatchesHandSums) {
+  for (const Case c : {Case{2.1, 4}, Case{3.1, 8}}) {
+    double w = 0.0, r2w = 0.0;
+    for (int s = 0; s < c.shellsInside; ++s) {
+      const double r = std::sqrt(static_cast<double>(kCubicShells[s].squaredDistance));
+      w += kCubicShells[s].count * (c.radiusInSpacings / r - 1.0);
+      r2w += kCubicShells[s].count * kCubicShells[s].squaredDistance * (c.radiusInSpacings / r - 1.0);
+    }
+    const double l0 = 0.02;
+    const trimps::LatticeConstants k = trimps::computeLatticeConstants(3, l0, c.radiusInSpacings * l0);
+    EXPECT_EQ(k.dimension, 3);
+    EXPECT_NEAR(k.numberDensity, w, kRelativeTolerance * w) << c.radiusInSpacings;
+    EXPECT_NEAR(k.lambda, r2w / w * l0 * l0, kRelativeTolerance * r2w / w * l0 * l0) << c.radiusInSpacings;
+  }
+}
+
+//! The flat-surface asymmetry of the cubic lattice at r_e = 2.1 l0: the neighbours below a top
+//! particle, by hand, each adding w cos(angle to the vertical): one at r^2 = 1 straight down (cos 1),
+//! four at r^2 = 2 (cos 1/sqrt 2), four at r^2 = 3 (cos 1/sqrt 3), one at r^2 = 4 straight down.
+TEST(LatticeConstants, CubicFlatSurfaceAsymmetryMatchesHandSum) {
+  const double re = 2.1;
+  const double n0 = 6 * (re - 1) + 12 * (re / std::sqrt(2.0) - 1) + 8 * (re / std::sqrt(3.0) - 1) + 6 * (re / 2 - 1);
+  const double pull = 1 * (re - 1) + 4 * (re / std::sqrt(2.0) - 1) / std::sqrt(2.0) +
+                      4 * (re / std::sqrt(3.0) - 1) / std::sqrt(3.0) + 1 * (re / 2 - 1);
+  const trimps::LatticeConstants k = trimps::computeLatticeConstants(3, 1.0, re);
+  EXPECT_NEAR(k.flatSurfaceAsymmetry, pull / n0, 1e-13);
+  // and the 2D value is not what the 3D sum gives: the dimension reaches the sums
+  EXPECT_GT(std::abs(trimps::computeLatticeConstants(2, 1.0, re).flatSurfaceAsymmetry - pull / n0), 1e-3);
+}
+
+//! A dimension other than 2 or 3 is refused.
+TEST(LatticeConstants, OnlyTwoOrThreeDimensions) {
+  EXPECT_THROW(trimps::computeLatticeConstants(1, 1.0, 2.1), std::invalid_argument);
+  EXPECT_THROW(trimps::computeLatticeConstants(4, 1.0, 2.1), std::invalid_argument);
 }
 
 }  // namespace

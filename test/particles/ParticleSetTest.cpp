@@ -1,5 +1,5 @@
 //! \file ParticleSetTest.cpp
-//! ParticleSet allocation, host copy, kind counting and names.
+//! ParticleSet<2> allocation, host copy, kind counting and names.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -14,7 +14,7 @@ using trimps::ParticleKind;
 //! A new set is zero-initialised in every field (the documented contract the driver relies on
 //! when it fills only some fields), and copyToHost reproduces what was written.
 TEST(ParticleSet, AllocatesZeroedFieldsAndCopiesToHost) {
-  trimps::ParticleSet p(5);
+  trimps::ParticleSet<2> p(5);
   EXPECT_EQ(p.size(), 5);
   auto h = trimps::copyToHost(p);
   ASSERT_EQ(h.size(), 5);
@@ -36,7 +36,7 @@ TEST(ParticleSet, AllocatesZeroedFieldsAndCopiesToHost) {
 
 //! countKinds counts each kind exactly (2 fluid, 3 wall, 1 dummy set by hand).
 TEST(ParticleSet, CountsKinds) {
-  trimps::ParticleSet p(6);
+  trimps::ParticleSet<2> p(6);
   auto kind = Kokkos::create_mirror_view(p.kind);
   const int kinds[6] = {kindCode(ParticleKind::Wall), kindCode(ParticleKind::Fluid), kindCode(ParticleKind::Dummy),
                         kindCode(ParticleKind::Wall), kindCode(ParticleKind::Fluid), kindCode(ParticleKind::Wall)};

@@ -2,7 +2,7 @@
 //! PoissonSystem::assemble on a hand-built tank with a droplet (TankScene.hpp): the assembled
 //! matrix against an independent dense construction, symmetry, positive definiteness, the
 //! Dirichlet rows, the isolated-cluster rule, and the bookkeeping of unknowns. Run on 1, 2 and 3
-//! ranks: the scene is built replicated, then distributed by DistributedParticles (owned particles
+//! ranks: the scene is built replicated, then distributed by DistributedParticles<2> (owned particles
 //! plus ghosts), the rows are the owned unknowns (numbered contiguously rank by rank), and every
 //! property is checked globally, by particle global id, against the reference built from the whole
 //! replicated scene.
@@ -115,7 +115,7 @@ TEST(PoissonSystem, DistributedSceneHoldsEveryParticleOnceWithItsNeighbours) {
     std::set<long long> expected, found;
     forEachNeighbourBruteForce(scene.cloud, static_cast<int>(l.ids[i]), radius,
                                [&](int j, double, double, double) { expected.insert(j); });
-    l.list.forEachNeighbor(i, radius, [&](int j, double, double, double) { found.insert(l.ids[j]); });
+    l.list.forEachNeighbor(i, radius, [&](int j, const auto&, double) { found.insert(l.ids[j]); });
     EXPECT_EQ(found, expected) << "neighbours of particle " << l.ids[i];
   }
 

@@ -58,11 +58,11 @@ BlockSolution solveBlock(SourceModel model, double a, double compressionRate) {
     out.cloud.v[i] = -compressionRate * (out.cloud.y[i] - yc);
   }
   const MpsParameters parameters = standardParameters(l0);
-  DistributedParticles distributed(toParticles(out.cloud), comm, distributionOptions(parameters));
-  ParticleSet& p = distributed.particles();
+  DistributedParticles<2> distributed(toParticles(out.cloud), comm, distributionOptions(parameters));
+  ParticleSet<2>& p = distributed.particles();
   const Halo& halo = distributed.halo();
   const std::pair<int, int> owned(0, p.numOwned);
-  CellList list;
+  CellList<2> list;
   list.build(p.position, parameters.largestRadius(), p.numOwned, p.globalId);
   computeNumberDensity(list, parameters.numberDensityKernel.radius, p.numberDensity);
   detectFreeSurface(Kokkos::subview(p.numberDensity, owned), Kokkos::subview(p.kind, owned),

@@ -2,7 +2,7 @@
 //! PressureSolver (Belos CG + MueLu) on the assembled tank system: convergence to the Belos
 //! tolerance, the reported true residual, agreement with a dense direct solve and with a solve on
 //! a single rank (MPI_COMM_SELF) whatever the number of ranks, and parameter validation. On 2 and
-//! 3 ranks the tank is distributed by DistributedParticles (TankScene.hpp); solutions are gathered
+//! 3 ranks the tank is distributed by DistributedParticles<2> (TankScene.hpp); solutions are gathered
 //! by particle global id and compared with the replicated dense reference.
 //!
 //! The tank has 157 unknowns, fewer than the default "coarse: max size", so with the default
@@ -63,7 +63,7 @@ Solved gatherSolution(const Comm& comm, const LocalScene& l, const ScalarView& p
   return s;
 }
 
-//! Assembles and solves the scene: distributed over comm by DistributedParticles, or, with
+//! Assembles and solves the scene: distributed over comm by DistributedParticles<2>, or, with
 //! distributed = false (comm must then have one rank), as it is with the trivial halo.
 Solved solveTank(const TankScene& scene, const Teuchos::RCP<const Comm>& comm, double tolerance,
                  const Teuchos::ParameterList& muelu = multilevelMueLuParameters(), bool distributed = true) {

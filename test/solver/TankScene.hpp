@@ -8,7 +8,7 @@
 //! right-hand side.
 //!
 //! The scene is built the same on every rank (replicated, global id = particle index), which is
-//! what the dense reference reads; distributeScene() then hands it to DistributedParticles, as a
+//! what the dense reference reads; distributeScene() then hands it to DistributedParticles<2>, as a
 //! run does: every rank keeps its spatial share (owned, sorted by global id) plus ghosts within
 //! the halo width, and the tests compare the distributed system with the reference by global id.
 #pragma once
@@ -32,8 +32,8 @@ namespace trimps::testing {
 //! The replicated scene (every rank holds all of it, indexed by particle index == global id).
 struct TankScene {
   Cloud cloud;
-  ParticleSet particles;  // replicated, globalId(i) = i
-  CellList list;          // on the replicated particles, every particle a query
+  ParticleSet<2> particles;  // replicated, globalId(i) = i
+  CellList<2> list;          // on the replicated particles, every particle a query
   MpsParameters parameters;
   std::vector<int> freeSurface;  // per particle (global id)
   std::vector<double> source;    // per particle (global id)
@@ -45,9 +45,9 @@ inline MpsParameters standardParameters(double l0) {
   MpsParameters p;
   p.spacing = l0;
   p.density = 1000.0;
-  p.numberDensityKernel = computeLatticeConstants(l0, 2.1 * l0);
+  p.numberDensityKernel = computeLatticeConstants(2, l0, 2.1 * l0);
   p.gradientKernel = p.numberDensityKernel;
-  p.laplacianKernel = computeLatticeConstants(l0, 3.1 * l0);
+  p.laplacianKernel = computeLatticeConstants(2, l0, 3.1 * l0);
   return p;
 }
 
@@ -89,17 +89,17 @@ inline TankScene makeTankScene(double artificialCompressibility = 0.0, unsigned 
 }
 
 //! The host copy of the global ids of a particle set, in local order.
-inline std::vector<long long> globalIdsOf(const ParticleSet& p) {
+inline std::vector<long long> globalIdsOf(const ParticleSet<2>& p) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.globalId);
   return std::vector<long long>(h.data(), h.data() + h.extent(0));
 }
 
 //! One rank's share of a replicated scene, set up the way the time stepper does it.
 struct LocalScene {
-  std::shared_ptr<DistributedParticles> distributed;  // null when the particles are not distributed
-  std::shared_ptr<Halo> trivialHalo;                  // the halo when they are not
-  ParticleSet particles;                              // owned (0..numOwned-1), then ghosts
-  CellList list;                                      // all local particles binned, the owned ones the queries
+  std::shared_ptr<DistributedParticles<2>> distributed;  // null when the particles are not distributed
+  std::shared_ptr<Halo> trivialHalo;                     // the halo when they are not
+  ParticleSet<2> particles;                              // owned (0..numOwned-1), then ghosts
+  CellList<2> list;                                      // all local particles binned, the owned ones the queries
   ScalarView source;           // owned: the scene's source by global id; ghosts: NaN (must not be read)
   std::vector<long long> ids;  // global id of each local particle
   int numOwned = 0;
@@ -131,13 +131,14 @@ inline void setUpLocal(LocalScene& l, const MpsParameters& parameters, const std
   Kokkos::deep_copy(l.source, s);
 }
 
-//! The scene distributed over comm (DistributedParticles with distributionOptions()); the
+//! The scene distributed over comm (DistributedParticles<2> with distributionOptions()); the
 //! free-surface flags and source default to the scene's.
 inline LocalScene distributeScene(const TankScene& scene, const Teuchos::RCP<const Comm>& comm,
                                   const std::vector<int>* freeSurface = nullptr,
                                   const std::vector<double>* source = nullptr) {
   LocalScene l;
-  l.distributed = std::make_shared<DistributedParticles>(scene.particles, comm, distributionOptions(scene.parameters));
+  l.distributed =
+      std::make_shared<DistributedParticles<2>>(scene.particles, comm, distributionOptions(scene.parameters));
   l.particles = l.distributed->particles();
   setUpLocal(l, scene.parameters, freeSurface ? *freeSurface : scene.freeSurface, source ? *source : scene.source);
   return l;

@@ -202,9 +202,10 @@ MpsParameters operatorParameters(const Teuchos::ParameterList& c) {
   p.spacing = c.sublist("particles").get<double>("spacing");
   p.density = c.sublist("physics").get<double>("density");
   const auto& kernel = c.sublist("kernel");
-  p.numberDensityKernel = computeLatticeConstants(p.spacing, kernel.get<double>("number density radius") * p.spacing);
-  p.gradientKernel = computeLatticeConstants(p.spacing, kernel.get<double>("gradient radius") * p.spacing);
-  p.laplacianKernel = computeLatticeConstants(p.spacing, kernel.get<double>("laplacian radius") * p.spacing);
+  p.numberDensityKernel =
+      computeLatticeConstants(2, p.spacing, kernel.get<double>("number density radius") * p.spacing);
+  p.gradientKernel = computeLatticeConstants(2, p.spacing, kernel.get<double>("gradient radius") * p.spacing);
+  p.laplacianKernel = computeLatticeConstants(2, p.spacing, kernel.get<double>("laplacian radius") * p.spacing);
   p.freeSurfaceThreshold = c.sublist("free surface").get<double>("threshold");
   const auto& pressure = c.sublist("pressure");
   p.clampNegativePressure = pressure.get<bool>("clamp negative");
@@ -337,7 +338,7 @@ CaseGeometry readCaseGeometry(const Teuchos::ParameterList& c) {
   return g;
 }
 
-ParticleSet buildInitialParticles(const Teuchos::ParameterList& c) {
+ParticleSet<2> buildInitialParticles(const Teuchos::ParameterList& c) {
   return makeParticleSet(generateParticles(readCaseGeometry(c)));
 }
 

@@ -20,50 +20,70 @@ namespace {
 
 //! One particle as it travels between ranks: every field, plus the rank that sent it. Integers are
 //! exact in a double up to 2^53.
+template <int Dim>
 struct Record {
-  double x, y, u, v, pressure, numberDensity;
+  double position[Dim], velocity[Dim], pressure, numberDensity;
   int kind, freeSurface;
   long long id;
   int sender;
+  //! Packed as position, velocity, pressure, number density, kind, free surface, id, sender.
+  static constexpr size_t values = 2 * Dim + 6;
 };
-constexpr size_t valuesPerRecord = 10;
 
-Record recordOf(const ParticleSet& p, int i, int sender) {
-  return Record{p.position(i, 0),   p.position(i, 1), p.velocity(i, 0), p.velocity(i, 1), p.pressure(i),
-                p.numberDensity(i), p.kind(i),        p.freeSurface(i), p.globalId(i),    sender};
+template <int Dim>
+Record<Dim> recordOf(const ParticleSet<Dim>& p, int i, int sender) {
+  Record<Dim> r;
+  for (int d = 0; d < Dim; ++d) {
+    r.position[d] = p.position(i, d);
+    r.velocity[d] = p.velocity(i, d);
+  }
+  r.pressure = p.pressure(i);
+  r.numberDensity = p.numberDensity(i);
+  r.kind = p.kind(i);
+  r.freeSurface = p.freeSurface(i);
+  r.id = p.globalId(i);
+  r.sender = sender;
+  return r;
 }
 
-void pack(const Record& r, double* out) {
-  out[0] = r.x;
-  out[1] = r.y;
-  out[2] = r.u;
-  out[3] = r.v;
-  out[4] = r.pressure;
-  out[5] = r.numberDensity;
-  out[6] = r.kind;
-  out[7] = r.freeSurface;
-  out[8] = static_cast<double>(r.id);
-  out[9] = r.sender;
+template <int Dim>
+void pack(const Record<Dim>& r, double* out) {
+  for (int d = 0; d < Dim; ++d) {
+    out[d] = r.position[d];
+    out[Dim + d] = r.velocity[d];
+  }
+  double* rest = out + 2 * Dim;
+  rest[0] = r.pressure;
+  rest[1] = r.numberDensity;
+  rest[2] = r.kind;
+  rest[3] = r.freeSurface;
+  rest[4] = static_cast<double>(r.id);
+  rest[5] = r.sender;
 }
 
-Record unpack(const double* in) {
-  return Record{in[0],
-                in[1],
-                in[2],
-                in[3],
-                in[4],
-                in[5],
-                static_cast<int>(in[6]),
-                static_cast<int>(in[7]),
-                static_cast<long long>(in[8]),
-                static_cast<int>(in[9])};
+template <int Dim>
+Record<Dim> unpack(const double* in) {
+  Record<Dim> r;
+  for (int d = 0; d < Dim; ++d) {
+    r.position[d] = in[d];
+    r.velocity[d] = in[Dim + d];
+  }
+  const double* rest = in + 2 * Dim;
+  r.pressure = rest[0];
+  r.numberDensity = rest[1];
+  r.kind = static_cast<int>(rest[2]);
+  r.freeSurface = static_cast<int>(rest[3]);
+  r.id = static_cast<long long>(rest[4]);
+  r.sender = static_cast<int>(rest[5]);
+  return r;
 }
 
-void store(const Record& r, ParticleSet& p, int i) {
-  p.position(i, 0) = r.x;
-  p.position(i, 1) = r.y;
-  p.velocity(i, 0) = r.u;
-  p.velocity(i, 1) = r.v;
+template <int Dim>
+void store(const Record<Dim>& r, ParticleSet<Dim>& p, int i) {
+  for (int d = 0; d < Dim; ++d) {
+    p.position(i, d) = r.position[d];
+    p.velocity(i, d) = r.velocity[d];
+  }
   p.pressure(i) = r.pressure;
   p.numberDensity(i) = r.numberDensity;
   p.kind(i) = r.kind;
@@ -73,8 +93,10 @@ void store(const Record& r, ParticleSet& p, int i) {
 
 //! Sends each record to its destination rank; returns the records received (in no particular
 //! order) and adds the bytes sent to volume.
-std::vector<Record> sendRecords(const Comm& comm, const std::vector<std::pair<int, Record>>& outgoing,
-                                long long& volume) {
+template <int Dim>
+std::vector<Record<Dim>> sendRecords(const Comm& comm, const std::vector<std::pair<int, Record<Dim>>>& outgoing,
+                                     long long& volume) {
+  constexpr size_t valuesPerRecord = Record<Dim>::values;
   std::vector<int> destinations;
   std::vector<double> exports;
   destinations.reserve(outgoing.size());
@@ -90,14 +112,15 @@ std::vector<Record> sendRecords(const Comm& comm, const std::vector<std::pair<in
   distributor.doPostsAndWaits(Teuchos::ArrayView<const double>(exports), valuesPerRecord,
                               Teuchos::ArrayView<double>(imports));
   volume += static_cast<long long>(exports.size() * sizeof(double));
-  std::vector<Record> received(numImports);
-  for (size_t k = 0; k < numImports; ++k) received[k] = unpack(imports.data() + k * valuesPerRecord);
+  std::vector<Record<Dim>> received(numImports);
+  for (size_t k = 0; k < numImports; ++k) received[k] = unpack<Dim>(imports.data() + k * valuesPerRecord);
   return received;
 }
 
 }  // namespace
 
-void DistributedParticles::checkInitialIds(const ParticleSet& all) const {
+template <int Dim>
+void DistributedParticles<Dim>::checkInitialIds(const ParticleSet<Dim>& all) const {
   // Every rank holds the same set, so this check fails on all of them together.
   const int n = all.size();
   std::vector<char> seen(n, 0);
@@ -112,8 +135,9 @@ void DistributedParticles::checkInitialIds(const ParticleSet& all) const {
   }
 }
 
-DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<const Comm> comm,
-                                           const DistributionOptions& options)
+template <int Dim>
+DistributedParticles<Dim>::DistributedParticles(const ParticleSet<Dim>& all, Teuchos::RCP<const Comm> comm,
+                                                const DistributionOptions& options)
     : comm_(comm), options_(options) {
   const int n = all.size();
   globalCount_ = n;
@@ -127,7 +151,7 @@ DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<
   for (int i = 0; i < n; ++i)
     if (all.globalId(i) >= first && all.globalId(i) < last) mine.push_back(i);
   std::sort(mine.begin(), mine.end(), [&](int a, int b) { return all.globalId(a) < all.globalId(b); });
-  particles_ = ParticleSet(static_cast<int>(mine.size()));
+  particles_ = ParticleSet<Dim>(static_cast<int>(mine.size()));
   for (size_t k = 0; k < mine.size(); ++k) store(recordOf(all, mine[k], rank), particles_, static_cast<int>(k));
 
   RedistributionReport report;
@@ -136,9 +160,10 @@ DistributedParticles::DistributedParticles(const ParticleSet& all, Teuchos::RCP<
   buildGhosts(report);
 }
 
-DistributedParticles::DistributedParticles(const ParticleSet& all, const std::vector<int>& owner,
-                                           Decomposition decomposition, Teuchos::RCP<const Comm> comm,
-                                           const DistributionOptions& options)
+template <int Dim>
+DistributedParticles<Dim>::DistributedParticles(const ParticleSet<Dim>& all, const std::vector<int>& owner,
+                                                Decomposition decomposition, Teuchos::RCP<const Comm> comm,
+                                                const DistributionOptions& options)
     : comm_(comm), options_(options), decomposition_(std::move(decomposition)) {
   const int n = all.size(), ranks = comm_->getSize(), rank = comm_->getRank();
   globalCount_ = n;
@@ -159,13 +184,14 @@ DistributedParticles::DistributedParticles(const ParticleSet& all, const std::ve
     if (owner[i] == rank) mine.push_back(i);
   }
   std::sort(mine.begin(), mine.end(), [&](int a, int b) { return all.globalId(a) < all.globalId(b); });
-  particles_ = ParticleSet(static_cast<int>(mine.size()));
+  particles_ = ParticleSet<Dim>(static_cast<int>(mine.size()));
   for (size_t k = 0; k < mine.size(); ++k) store(recordOf(all, mine[k], rank), particles_, static_cast<int>(k));
   RedistributionReport report;
   buildGhosts(report);
 }
 
-RedistributionReport DistributedParticles::redistribute() {
+template <int Dim>
+RedistributionReport DistributedParticles<Dim>::redistribute() {
   RedistributionReport report;
   migrate(report);
   report.imbalance = loadImbalance(particles_, options_.weights, *comm_);
@@ -182,14 +208,15 @@ RedistributionReport DistributedParticles::redistribute() {
   return report;
 }
 
-void DistributedParticles::migrate(RedistributionReport& report) {
+template <int Dim>
+void DistributedParticles<Dim>::migrate(RedistributionReport& report) {
   const int rank = comm_->getRank();
   const int numOwned = particles_.numOwned;
-  std::vector<Record> kept;
-  std::vector<std::pair<int, Record>> leaving;
+  std::vector<Record<Dim>> kept;
+  std::vector<std::pair<int, Record<Dim>>> leaving;
   kept.reserve(numOwned);
   for (int i = 0; i < numOwned; ++i) {
-    const int owner = decomposition_.ownerOf(particles_.position(i, 0), particles_.position(i, 1), rank);
+    const int owner = decomposition_.ownerOf(vectorAt(particles_.position, i), rank);
     if (owner == rank) kept.push_back(recordOf(particles_, i, rank));
     else leaving.emplace_back(owner, recordOf(particles_, i, rank));
   }
@@ -199,18 +226,19 @@ void DistributedParticles::migrate(RedistributionReport& report) {
     const auto arrived = sendRecords(*comm_, leaving, volume_.migration);
     kept.insert(kept.end(), arrived.begin(), arrived.end());
   }
-  std::sort(kept.begin(), kept.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
-  ParticleSet owned(static_cast<int>(kept.size()));
+  std::sort(kept.begin(), kept.end(), [](const Record<Dim>& a, const Record<Dim>& b) { return a.id < b.id; });
+  ParticleSet<Dim> owned(static_cast<int>(kept.size()));
   for (size_t k = 0; k < kept.size(); ++k) store(kept[k], owned, static_cast<int>(k));
   particles_ = owned;
 }
 
-void DistributedParticles::buildGhosts(RedistributionReport& report) {
+template <int Dim>
+void DistributedParticles<Dim>::buildGhosts(RedistributionReport& report) {
   const int rank = comm_->getRank(), ranks = comm_->getSize();
   const int numOwned = particles_.numOwned;
-  std::vector<Record> ghosts;
+  std::vector<Record<Dim>> ghosts;
   if (ranks > 1) {
-    std::vector<std::pair<int, Record>> copies;
+    std::vector<std::pair<int, Record<Dim>>> copies;
     const Box& mine = decomposition_.boxes()[rank];
     for (int q = 0; q < ranks; ++q) {
       const Box& box = decomposition_.boxes()[q];
@@ -218,18 +246,19 @@ void DistributedParticles::buildGhosts(RedistributionReport& report) {
       // of it can need any of them (on many ranks, the few neighbouring boxes).
       if (q == rank || !(box.distance(mine) < options_.haloWidth)) continue;
       for (int i = 0; i < numOwned; ++i) {
-        const double point[2] = {particles_.position(i, 0), particles_.position(i, 1)};
+        double point[Box::axes] = {0.0, 0.0, 0.0};
+        for (int d = 0; d < Dim; ++d) point[d] = particles_.position(i, d);
         if (box.distance(point) < options_.haloWidth) copies.emplace_back(q, recordOf(particles_, i, rank));
       }
     }
     ghosts = sendRecords(*comm_, copies, volume_.ghostBuild);
-    std::sort(ghosts.begin(), ghosts.end(), [](const Record& a, const Record& b) {
+    std::sort(ghosts.begin(), ghosts.end(), [](const Record<Dim>& a, const Record<Dim>& b) {
       return a.sender != b.sender ? a.sender < b.sender : a.id < b.id;
     });
   }
   report.ghosts += globalSum(*comm_, static_cast<long long>(ghosts.size()));
 
-  ParticleSet local(numOwned + static_cast<int>(ghosts.size()));
+  ParticleSet<Dim> local(numOwned + static_cast<int>(ghosts.size()));
   local.numOwned = numOwned;
   std::vector<long long> ownedIds(numOwned), ghostIds(ghosts.size());
   std::vector<int> ghostOwners(ghosts.size());
@@ -247,23 +276,27 @@ void DistributedParticles::buildGhosts(RedistributionReport& report) {
   halo_ = Halo(comm_, ownedIds, ghostIds, ghostOwners);
 }
 
-void DistributedParticles::addCommunicationVolume(const CommunicationVolume& volume) {
+template <int Dim>
+void DistributedParticles<Dim>::addCommunicationVolume(const CommunicationVolume& volume) {
   volume_.migration += volume.migration;
   volume_.ghostBuild += volume.ghostBuild;
   volume_.haloRefresh += volume.haloRefresh;
 }
 
-CommunicationVolume DistributedParticles::communicationVolume() const {
+template <int Dim>
+CommunicationVolume DistributedParticles<Dim>::communicationVolume() const {
   CommunicationVolume v = volume_;
   v.haloRefresh += halo_.bytesSent();
   return v;
 }
 
-HostParticles DistributedParticles::ownedInGlobalIdOrder(std::vector<int>* owners) const {
+template <int Dim>
+HostParticles<Dim> DistributedParticles<Dim>::ownedInGlobalIdOrder(std::vector<int>* owners) const {
   using MultiVector = Tpetra::MultiVector<double>;
   const auto blocks = Teuchos::rcp(new Tpetra::Map<>(static_cast<Tpetra::global_size_t>(globalCount_), 0, comm_));
   const auto& owned = halo_.ownedMap();
   // Every field of a record, its sender (the owner) included only when asked for.
+  constexpr size_t valuesPerRecord = Record<Dim>::values;
   const int columns = owners ? static_cast<int>(valuesPerRecord) : static_cast<int>(valuesPerRecord) - 1;
   const int rank = comm_->getRank();
   MultiVector source(owned, columns, false), target(blocks, columns, false);
@@ -278,20 +311,21 @@ HostParticles DistributedParticles::ownedInGlobalIdOrder(std::vector<int>* owner
   Tpetra::Export<> exporter(owned, blocks);
   target.doExport(source, exporter, Tpetra::INSERT);
   const int n = static_cast<int>(blocks->getNodeNumElements());
-  ParticleSet block(n);
+  ParticleSet<Dim> block(n);
   if (owners) owners->assign(n, 0);
   auto t = target.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (int i = 0; i < n; ++i) {
     double values[valuesPerRecord] = {};
     for (int c = 0; c < columns; ++c) values[c] = t(i, c);
-    const Record record = unpack(values);
+    const Record<Dim> record = unpack<Dim>(values);
     store(record, block, i);
     if (owners) (*owners)[i] = record.sender;
   }
   return copyToHost(block);
 }
 
-void DistributedParticles::checkGlobalIds() const {
+template <int Dim>
+void DistributedParticles<Dim>::checkGlobalIds() const {
   std::ostringstream problem;
   const long long total = globalSum(*comm_, static_cast<long long>(particles_.numOwned));
   long long lowest = globalCount_, highest = -1;
@@ -311,5 +345,8 @@ void DistributedParticles::checkGlobalIds() const {
     throw std::runtime_error(problem.str());
   }
 }
+
+template class DistributedParticles<2>;
+template class DistributedParticles<3>;
 
 }  // namespace trimps

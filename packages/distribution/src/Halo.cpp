@@ -47,32 +47,39 @@ void Halo::refresh(const IntView& field) const {
       [&](auto& t, int i) { field(i) = static_cast<int>(t(i, 0)); });
 }
 
-void Halo::refresh(const VectorView& field) const {
+template <int Dim>
+void Halo::refresh(const VectorView<Dim>& field) const {
   exchange(
-      spaceDim,
+      Dim,
       [&](auto& s, int i) {
-        for (int d = 0; d < spaceDim; ++d) s(i, d) = field(i, d);
+        for (int d = 0; d < Dim; ++d) s(i, d) = field(i, d);
       },
       [&](auto& t, int i) {
-        for (int d = 0; d < spaceDim; ++d) field(i, d) = t(i, d);
+        for (int d = 0; d < Dim; ++d) field(i, d) = t(i, d);
       });
 }
 
-void Halo::refresh(const VectorView& first, const VectorView& second) const {
+template <int Dim>
+void Halo::refresh(const VectorView<Dim>& first, const VectorView<Dim>& second) const {
   exchange(
-      2 * spaceDim,
+      2 * Dim,
       [&](auto& s, int i) {
-        for (int d = 0; d < spaceDim; ++d) {
+        for (int d = 0; d < Dim; ++d) {
           s(i, d) = first(i, d);
-          s(i, spaceDim + d) = second(i, d);
+          s(i, Dim + d) = second(i, d);
         }
       },
       [&](auto& t, int i) {
-        for (int d = 0; d < spaceDim; ++d) {
+        for (int d = 0; d < Dim; ++d) {
           first(i, d) = t(i, d);
-          second(i, d) = t(i, spaceDim + d);
+          second(i, d) = t(i, Dim + d);
         }
       });
 }
+
+template void Halo::refresh(const VectorView<2>&) const;
+template void Halo::refresh(const VectorView<3>&) const;
+template void Halo::refresh(const VectorView<2>&, const VectorView<2>&) const;
+template void Halo::refresh(const VectorView<3>&, const VectorView<3>&) const;
 
 }  // namespace trimps

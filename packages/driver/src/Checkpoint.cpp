@@ -110,8 +110,12 @@ PhaseTimes phaseTimesOf(const Json& j) {
 
 std::string stateText(const RunState& s) {
   Json boxes = Json::array();
+  // A box as its lower then upper bounds on the run's axes (2D boxes span the whole z axis).
   for (const Box& b : s.boxes) {
-    boxes.push_back(Json::array({number(b.lower[0]), number(b.lower[1]), number(b.upper[0]), number(b.upper[1])}));
+    Json bounds = Json::array();
+    for (int d = 0; d < s.dimension; ++d) bounds.push_back(number(b.lower[d]));
+    for (int d = 0; d < s.dimension; ++d) bounds.push_back(number(b.upper[d]));
+    boxes.push_back(bounds);
   }
   Json volumes = Json::array();
   for (const CommunicationVolume& v : s.volumes)
@@ -161,7 +165,16 @@ RunState stateOf(const std::string& text) {
   s.csvBytes = j.at("csv bytes").get<std::map<std::string, std::uint64_t>>();
   s.ranks = j.at("ranks").get<int>();
   for (const Json& b : j.at("boxes")) {
-    s.boxes.push_back(Box{{numberOf(b.at(0)), numberOf(b.at(1))}, {numberOf(b.at(2)), numberOf(b.at(3))}});
+    const int axes = static_cast<int>(b.size()) / 2;
+    if (axes != 2 && axes != 3)
+      throw std::runtime_error("a decomposition box has " + std::to_string(b.size()) + " bounds");
+    s.dimension = axes;
+    Box box;
+    for (int d = 0; d < Box::axes; ++d) {
+      box.lower[d] = d < axes ? numberOf(b.at(d)) : -std::numeric_limits<double>::infinity();
+      box.upper[d] = d < axes ? numberOf(b.at(axes + d)) : std::numeric_limits<double>::infinity();
+    }
+    s.boxes.push_back(box);
   }
   for (const Json& v : j.at("communication volumes")) {
     s.volumes.push_back(
@@ -214,9 +227,11 @@ std::string checkpointDirectory(const std::string& runDirectory) {
   return (fs::path(runDirectory) / "checkpoints").string();
 }
 
-std::string writeCheckpoint(const std::string& runDirectory, const DistributedParticles& particles, RunState state,
+template <int Dim>
+std::string writeCheckpoint(const std::string& runDirectory, const DistributedParticles<Dim>& particles, RunState state,
                             const std::string& caseText, const Teuchos::RCP<const Comm>& comm) {
   const int ranks = comm->getSize();
+  state.dimension = Dim;
   state.ranks = ranks;
   state.boxes = particles.decomposition().boxes();
   const CommunicationVolume mine = particles.communicationVolume();
@@ -234,7 +249,7 @@ std::string writeCheckpoint(const std::string& runDirectory, const DistributedPa
     if (comm->getRank() == 0) fs::create_directories(directory);
   });
   std::vector<int> owners;
-  const HostParticles block = particles.ownedInGlobalIdOrder(&owners);
+  const HostParticles<Dim> block = particles.ownedInGlobalIdOrder(&owners);
   const fs::path path = directory / checkpointFileName(state.statistics.steps);
   const std::string temporary = path.string() + ".tmp";
   ParticleFileExtras extras;
@@ -259,7 +274,8 @@ std::string writeCheckpoint(const std::string& runDirectory, const DistributedPa
   return path.string();
 }
 
-Checkpoint readNewestCheckpoint(const std::string& runDirectory) {
+template <int Dim>
+Checkpoint<Dim> readNewestCheckpoint(const std::string& runDirectory) {
   const fs::path directory = checkpointDirectory(runDirectory);
   const std::vector<fs::path> found = listCheckpoints(directory);
   if (found.empty()) {
@@ -267,10 +283,10 @@ Checkpoint readNewestCheckpoint(const std::string& runDirectory) {
                              "' (a run writes them with output/checkpoint interval or checkpoint wall minutes, and "
                              "when it is interrupted)");
   }
-  Checkpoint checkpoint;
+  Checkpoint<Dim> checkpoint;
   checkpoint.path = found.back().string();
   try {
-    ParticleFileContents contents = readParticleFile(checkpoint.path, {"state", "case"});
+    ParticleFileContents<Dim> contents = readParticleFile<Dim>(checkpoint.path, {"state", "case"});
     if (!contents.texts.count("state") || !contents.texts.count("case") || contents.owner.empty()) {
       throw std::runtime_error("not a checkpoint (no /state, /case or /owner)");
     }
@@ -283,5 +299,12 @@ Checkpoint readNewestCheckpoint(const std::string& runDirectory) {
   }
   return checkpoint;
 }
+
+template std::string writeCheckpoint(const std::string&, const DistributedParticles<2>&, RunState, const std::string&,
+                                     const Teuchos::RCP<const Comm>&);
+template std::string writeCheckpoint(const std::string&, const DistributedParticles<3>&, RunState, const std::string&,
+                                     const Teuchos::RCP<const Comm>&);
+template Checkpoint<2> readNewestCheckpoint(const std::string&);
+template Checkpoint<3> readNewestCheckpoint(const std::string&);
 
 }  // namespace trimps

@@ -144,8 +144,8 @@ struct RunFiles {
 };
 
 //! The particles of a checkpoint as a particle set (all owned).
-ParticleSet particleSetOf(const HostParticles& host) {
-  ParticleSet p(host.size());
+ParticleSet<2> particleSetOf(const HostParticles<2>& host) {
+  ParticleSet<2> p(host.size());
   Kokkos::deep_copy(p.position, host.position);
   Kokkos::deep_copy(p.velocity, host.velocity);
   Kokkos::deep_copy(p.pressure, host.pressure);
@@ -179,21 +179,21 @@ Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> com
   {
     // Every rank holds the whole case (generated, or a checkpoint's), then keeps its share; the
     // generated set is freed here.
-    const Checkpoint* restart = options_.restart.get();
+    const Checkpoint<2>* restart = options_.restart.get();
     if (restart && static_cast<std::size_t>(restart->particles.size()) != case_.particles.size()) {
       throw CaseError(restart->path + ": the checkpoint holds " + std::to_string(restart->particles.size()) +
                       " particles, the case generates " + std::to_string(case_.particles.size()) +
                       ": its geometry or spacing was changed");
     }
-    const ParticleSet all = restart ? particleSetOf(restart->particles) : makeParticleSet(case_.particles);
+    const ParticleSet<2> all = restart ? particleSetOf(restart->particles) : makeParticleSet(case_.particles);
     std::vector<SeedParticle>().swap(case_.particles);
     counts_ = countKinds(all);
     if (restart && restart->state.ranks == comm_->getSize()) {
       // The same ranks own the same particles in the same boxes: the run goes on bit for bit.
-      distributed_ = std::make_unique<DistributedParticles>(all, restart->owner, Decomposition(restart->state.boxes),
-                                                            comm_, case_.distribution);
+      distributed_ = std::make_unique<DistributedParticles<2>>(all, restart->owner, Decomposition(restart->state.boxes),
+                                                               comm_, case_.distribution);
     } else {
-      distributed_ = std::make_unique<DistributedParticles>(all, comm_, case_.distribution);
+      distributed_ = std::make_unique<DistributedParticles<2>>(all, comm_, case_.distribution);
     }
     statistics_.initialImbalance = statistics_.maxImbalance = statistics_.finalImbalance =
         loadImbalance(distributed_->particles(), case_.distribution.weights, *comm_);
@@ -202,10 +202,10 @@ Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> com
   outputDirectory_ = options_.outputDirectory.empty() ? case_.output.directory : options_.outputDirectory;
   solver_ = std::make_unique<PressureSolver>(case_.solver.belos, case_.solver.mueLu, case_.solver.reuse);
   StepOptions stepOptions;
-  stepOptions.gravityY = case_.physics.gravity;
+  stepOptions.gravity = case_.physics.gravity;
   stepOptions.kinematicViscosity = case_.physics.kinematicViscosity;
   stepOptions.warmStart = case_.solver.warmStart;
-  stepper_ = std::make_unique<TimeStepper>(*distributed_, case_.parameters, case_.method, stepOptions, *solver_);
+  stepper_ = std::make_unique<TimeStepper<2>>(*distributed_, case_.parameters, case_.method, stepOptions, *solver_);
   if (case_.wavemaker.enabled) stepper_->setPrescribedBody({case_.wavemaker.paddleIds, case_.wavemaker.motionAt});
   if (options_.restart) restoreRunState(options_.restart->state);
 }
@@ -252,10 +252,10 @@ RunState Simulation::runState(const SnapshotSeries& snapshots,
 Simulation::~Simulation() = default;
 
 double Simulation::fluidSpeed() const {
-  const ParticleSet& p = distributed_->particles();
+  const ParticleSet<2>& p = distributed_->particles();
   const auto owned = std::make_pair(0, p.numOwned);
   return globalMaximum(
-      *comm_, maximumFluidSpeed(Kokkos::subview(p.velocity, owned, Kokkos::ALL), Kokkos::subview(p.kind, owned)));
+      *comm_, maximumFluidSpeed<2>(Kokkos::subview(p.velocity, owned, Kokkos::ALL), Kokkos::subview(p.kind, owned)));
 }
 
 std::vector<double> Simulation::probePressures() const {
@@ -360,7 +360,7 @@ RunStatus Simulation::run() {
   const bool writer = comm_->getRank() == 0;
   const double end = case_.time.end;
   const OutputSettings& output = case_.output;
-  const Checkpoint* restart = options_.restart.get();
+  const Checkpoint<2>* restart = options_.restart.get();
   const double wallBefore = statistics_.wallSeconds;  // a restarted run's earlier part
   const auto wallStart = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };

@@ -45,8 +45,9 @@ class ScopedPhase {
 
 }  // namespace
 
-TimeStepper::TimeStepper(DistributedParticles& particles, const MpsParameters& parameters, const Method& method,
-                         const StepOptions& options, PressureSolver& solver)
+template <int Dim>
+TimeStepper<Dim>::TimeStepper(DistributedParticles<Dim>& particles, const MpsParameters& parameters,
+                              const Method& method, const StepOptions& options, PressureSolver& solver)
     : distributed_(particles),
       particles_(particles.particles()),
       parameters_(parameters),
@@ -57,10 +58,18 @@ TimeStepper::TimeStepper(DistributedParticles& particles, const MpsParameters& p
   resizeScratch(particles_.size());
 }
 
-void TimeStepper::resizeScratch(int n) {
+template <int Dim>
+SpaceVector<Dim> TimeStepper<Dim>::gravity() const {
+  SpaceVector<Dim> g = SpaceVector<Dim>::zero();
+  g[Dim - 1] = options_.gravity;
+  return g;
+}
+
+template <int Dim>
+void TimeStepper<Dim>::resizeScratch(int n) {
   if (static_cast<int>(source_.extent(0)) == n) return;
   auto vector = [n](const std::string& label) {
-    return VectorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
+    return VectorView<Dim>(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
   };
   auto scalar = [n](const std::string& label) {
     return ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
@@ -78,35 +87,38 @@ void TimeStepper::resizeScratch(int n) {
   startRate_ = ecs ? scalar("trimps::startNumberDensityRate") : ScalarView();
   asymmetry_ = (method_.surfaceDetection == SurfaceDetection::Asymmetry || method_.spacePotential)
                    ? vector("trimps::auxiliaryVector")
-                   : VectorView();
+                   : VectorView<Dim>();
   correction_ =
       method_.gradientCorrection
-          ? SymmetricTensorView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::correctiveMatrix"), n)
-          : SymmetricTensorView();
+          ? SymmetricTensorView<Dim>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::correctiveMatrix"), n)
+          : SymmetricTensorView<Dim>();
   displacement_ = (method_.shifting || method_.stabilizer == ParticleStabilizer::Dynamic)
                       ? vector("trimps::displacement")
-                      : VectorView();
+                      : VectorView<Dim>();
 }
 
-void TimeStepper::updateNumberDensity() {
-  const ParticleSet& p = particles_;
+template <int Dim>
+void TimeStepper<Dim>::updateNumberDensity() {
+  const ParticleSet<Dim>& p = particles_;
   agreeOnFailure(*distributed_.comm(),
                  [&] { neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId); });
   computeNumberDensity(neighbors_, parameters_.numberDensityKernel.radius, p.numberDensity);
 }
 
-void TimeStepper::buildNeighbors(bool withCandidates) {
+template <int Dim>
+void TimeStepper<Dim>::buildNeighbors(bool withCandidates) {
   ScopedPhase t("trimps::neighbors", times_.neighborSearch);
-  const ParticleSet& p = particles_;
+  const ParticleSet<Dim>& p = particles_;
   // A non-finite position throws on one rank only; every rank must leave the step together.
   agreeOnFailure(*distributed_.comm(), [&] {
     neighbors_.build(p.position, parameters_.largestRadius(), p.numOwned, p.globalId, withCandidates);
   });
 }
 
-void TimeStepper::redistribute(StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::redistribute(StepReport& report) {
   ScopedPhase t("trimps::distribution", times_.distribution);
-  ParticleSet& p = particles_;
+  ParticleSet<Dim>& p = particles_;
   report.distribution = distributed_.redistribute();
   resizeScratch(p.size());
   const auto owned = std::make_pair(0, p.numOwned);
@@ -114,8 +126,9 @@ void TimeStepper::redistribute(StepReport& report) {
                     Kokkos::subview(p.position, owned, Kokkos::ALL));
 }
 
-void TimeStepper::predict(double time, double dt) {
-  ParticleSet& p = particles_;
+template <int Dim>
+void TimeStepper<Dim>::predict(double time, double dt) {
+  ParticleSet<Dim>& p = particles_;
   // Neighbours at r^k serve the viscous term and the start-of-step state of ECS: two or three
   // kernels, not worth the candidate lists.
   buildNeighbors(false);
@@ -131,19 +144,19 @@ void TimeStepper::predict(double time, double dt) {
     } else {
       Kokkos::deep_copy(viscousAcceleration_, 0.0);
     }
-    predictVelocityAndPosition(dt, viscousAcceleration_, options_.gravityX, options_.gravityY, p.kind, p.velocity,
-                               p.position);
+    predictVelocityAndPosition(dt, viscousAcceleration_, gravity(), p.kind, p.velocity, p.position);
     if (hasBody_) movePrescribedBody(time, dt);
   }
   ScopedPhase t("trimps::distribution", times_.distribution);
   distributed_.halo().refresh(p.position, p.velocity);
 }
 
-void TimeStepper::collide(double dt, StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::collide(double dt, StepReport& report) {
   // Collisions at r*: the bins are from r^k, but the pair distances are read from the current
   // positions, and a Courant-limited step moves a particle far less than cellSize - alpha l0.
   if (method_.stabilizer != ParticleStabilizer::Collision) return;
-  ParticleSet& p = particles_;
+  ParticleSet<Dim>& p = particles_;
   {
     ScopedPhase t("trimps::operators", times_.operators);
     const int local = applyCollisions(neighbors_, parameters_.collisionDistance * parameters_.spacing,
@@ -154,8 +167,9 @@ void TimeStepper::collide(double dt, StepReport& report) {
   distributed_.halo().refresh(p.position, p.velocity);
 }
 
-void TimeStepper::densityAndSurface(StepReport& report) {
-  ParticleSet& p = particles_;
+template <int Dim>
+void TimeStepper<Dim>::densityAndSurface(StepReport& report) {
+  ParticleSet<Dim>& p = particles_;
   const auto owned = std::make_pair(0, p.numOwned);
   buildNeighbors(true);
   ScopedPhase t("trimps::operators", times_.operators);
@@ -181,8 +195,9 @@ void TimeStepper::densityAndSurface(StepReport& report) {
   }
 }
 
-void TimeStepper::assemblePressureEquation(double dt, StepReport& report) {
-  ParticleSet& p = particles_;
+template <int Dim>
+void TimeStepper<Dim>::assemblePressureEquation(double dt, StepReport& report) {
+  ParticleSet<Dim>& p = particles_;
   const Halo& halo = distributed_.halo();
   {
     ScopedPhase t("trimps::operators", times_.operators);
@@ -207,7 +222,8 @@ void TimeStepper::assemblePressureEquation(double dt, StepReport& report) {
   else poisson_.solution()->putScalar(0.0);
 }
 
-void TimeStepper::solvePressure(StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::solvePressure(StepReport& report) {
   report.solve =
       solver_.solve(poisson_.matrix(), poisson_.rightHandSide(), poisson_.solution(), poisson_.coordinates());
   times_.preconditionerSetup += report.solve.setupSeconds;
@@ -216,10 +232,11 @@ void TimeStepper::solvePressure(StepReport& report) {
   poisson_.scatterSolution(particles_.pressure);
 }
 
-void TimeStepper::correct(double dt) {
+template <int Dim>
+void TimeStepper<Dim>::correct(double dt) {
   ScopedPhase t("trimps::operators", times_.operators);
-  ParticleSet& p = particles_;
-  SymmetricTensorView correction;
+  ParticleSet<Dim>& p = particles_;
+  SymmetricTensorView<Dim> correction;
   if (method_.gradientCorrection) {
     correctiveMatrix(neighbors_, parameters_.gradientKernel, parameters_.correctionDeterminantFloor, p.kind,
                      correction_);
@@ -231,10 +248,11 @@ void TimeStepper::correct(double dt) {
   correctVelocityAndPosition(dt, parameters_.density, pressureGradient_, p.kind, p.velocity, p.position);
 }
 
-void TimeStepper::regularize(double dt, StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::regularize(double dt, StepReport& report) {
   const bool stabilize = method_.stabilizer == ParticleStabilizer::Dynamic;
   if (!stabilize && !method_.shifting) return;
-  ParticleSet& p = particles_;
+  ParticleSet<Dim>& p = particles_;
   const Halo& halo = distributed_.halo();
   const Comm& comm = *distributed_.comm();
   // Both read the corrected positions of the neighbours, ghosts included: refresh them first (and
@@ -264,21 +282,24 @@ void TimeStepper::regularize(double dt, StepReport& report) {
   }
 }
 
-void TimeStepper::check(StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::check(StepReport& report) {
   checkDisplacement(report);
   measureEnergy(report);
 }
 
-void TimeStepper::checkDisplacement(StepReport& report) {
+template <int Dim>
+void TimeStepper<Dim>::checkDisplacement(StepReport& report) {
   // The ghosts of this step covered every neighbour only if nobody moved more than half the skin.
-  ParticleSet& p = particles_;
+  ParticleSet<Dim>& p = particles_;
   double largest = 0.0;
-  const VectorView start = startPosition_, position = p.position;
+  const VectorView<Dim> start = startPosition_, position = p.position;
   Kokkos::parallel_reduce(
       "trimps::LargestDisplacement", RangePolicy(0, p.numOwned),
       KOKKOS_LAMBDA(const int i, double& m) {
-        const double dx = position(i, 0) - start(i, 0), dy = position(i, 1) - start(i, 1);
-        const double d = std::sqrt(dx * dx + dy * dy);
+        SpaceVector<Dim> moved;
+        for (int k = 0; k < Dim; ++k) moved[k] = position(i, k) - start(i, k);
+        const double d = std::sqrt(squaredNorm(moved));
         m = (d > m || d != d) ? d : m;  // a NaN displacement counts as too large
       },
       Kokkos::Max<double>(largest));
@@ -292,26 +313,32 @@ void TimeStepper::checkDisplacement(StepReport& report) {
   }
 }
 
-void TimeStepper::measureEnergy(StepReport& report) {
-  const ParticleSet& p = particles_;
-  const VectorView position = p.position, velocity = p.velocity;
+template <int Dim>
+void TimeStepper<Dim>::measureEnergy(StepReport& report) {
+  const ParticleSet<Dim>& p = particles_;
+  const VectorView<Dim> position = p.position, velocity = p.velocity;
   const IntView kind = p.kind;
-  const double gx = options_.gravityX, gy = options_.gravityY;
+  const SpaceVector<Dim> g = gravity();
   double twiceKinetic = 0.0, height = 0.0;
   Kokkos::parallel_reduce(
       "trimps::FluidEnergy", RangePolicy(0, p.numOwned),
       KOKKOS_LAMBDA(const int i, double& k, double& h) {
         if (!isFluid(kind(i))) return;
-        k += velocity(i, 0) * velocity(i, 0) + velocity(i, 1) * velocity(i, 1);
-        h -= gx * position(i, 0) + gy * position(i, 1);
+        k += squaredNorm(vectorAt(velocity, i));
+        double work = g[0] * position(i, 0);  // g . r
+        for (int d = 1; d < Dim; ++d) work += g[d] * position(i, d);
+        h -= work;
       },
       twiceKinetic, height);
-  const double mass = parameters_.density * parameters_.spacing * parameters_.spacing;  // per unit width
+  // A particle's mass: rho l0^2 per unit width in 2D, rho l0^3 in 3D.
+  double mass = parameters_.density;
+  for (int d = 0; d < Dim; ++d) mass *= parameters_.spacing;
   report.kineticEnergy = 0.5 * mass * globalSum(*distributed_.comm(), twiceKinetic);
   report.potentialEnergy = mass * globalSum(*distributed_.comm(), height);
 }
 
-StepReport TimeStepper::advance(double time, double dt) {
+template <int Dim>
+StepReport TimeStepper<Dim>::advance(double time, double dt) {
   StepReport report;
   report.dt = dt;
   redistribute(report);                  // owners and ghosts for this step (r^k, u^k)
@@ -326,7 +353,8 @@ StepReport TimeStepper::advance(double time, double dt) {
   return report;
 }
 
-void TimeStepper::setPrescribedBody(PrescribedBody body) {
+template <int Dim>
+void TimeStepper<Dim>::setPrescribedBody(PrescribedBody body) {
   bodyIds_ = GlobalIdView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::bodyIds"), body.ids.size());
   const auto host = Kokkos::create_mirror_view(bodyIds_);
   for (size_t k = 0; k < body.ids.size(); ++k) host(k) = body.ids[k];
@@ -335,11 +363,12 @@ void TimeStepper::setPrescribedBody(PrescribedBody body) {
   hasBody_ = true;
 }
 
-void TimeStepper::movePrescribedBody(double time, double dt) {
+template <int Dim>
+void TimeStepper<Dim>::movePrescribedBody(double time, double dt) {
   const PaddleState now = motion_(time), next = motion_(time + dt);
   const double shift = next.displacement - now.displacement, speed = next.velocity;
   const GlobalIdView ids = bodyIds_, globalId = particles_.globalId;
-  const VectorView position = particles_.position, velocity = particles_.velocity;
+  const VectorView<Dim> position = particles_.position, velocity = particles_.velocity;
   const int count = static_cast<int>(ids.extent(0));
   Kokkos::parallel_for(
       "trimps::MovePrescribedBody", RangePolicy(0, particles_.numOwned), KOKKOS_LAMBDA(const int i) {
@@ -354,8 +383,11 @@ void TimeStepper::movePrescribedBody(double time, double dt) {
         if (lo == count || ids(lo) != id) return;
         position(i, 0) += shift;
         velocity(i, 0) = speed;
-        velocity(i, 1) = 0.0;
+        for (int d = 1; d < Dim; ++d) velocity(i, d) = 0.0;
       });
 }
+
+template class TimeStepper<2>;
+template class TimeStepper<3>;
 
 }  // namespace trimps

@@ -546,8 +546,8 @@ std::vector<GeometryFace> geometryFaces(const CaseGeometry& g) {
 
 double polygonSignedArea(const std::vector<Vec2>& polygon) { return signedArea(polygon); }
 
-ParticleSet makeParticleSet(const std::vector<SeedParticle>& seeds) {
-  ParticleSet particles(static_cast<int>(seeds.size()));
+ParticleSet<2> makeParticleSet(const std::vector<SeedParticle>& seeds) {
+  ParticleSet<2> particles(static_cast<int>(seeds.size()));
   auto host = copyToHost(particles);
   for (size_t k = 0; k < seeds.size(); ++k) {
     host.position(k, 0) = seeds[k].x;

@@ -178,7 +178,8 @@ void writeTimeAttribute(hid_t file, const Collective& collective, double time) {
 }
 
 //! Row order of a block: by global id, ties (which a valid set never has) by input position.
-std::vector<int> orderByGlobalId(const HostParticles& particles) {
+template <int Dim>
+std::vector<int> orderByGlobalId(const HostParticles<Dim>& particles) {
   std::vector<int> order(static_cast<std::size_t>(particles.size()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -203,7 +204,8 @@ double doubleOf(long long bits) {
 //! the same verdict (and throw the same std::invalid_argument) before any file is touched, and
 //! the row offsets (the exclusive prefix sum of the sizes) and the total follow from it without
 //! a further message. order: the block's rows by increasing global id.
-RowBlock checkAndPlaceBlocks(const HostParticles& block, const std::vector<int>& order, double time,
+template <int Dim>
+RowBlock checkAndPlaceBlocks(const HostParticles<Dim>& block, const std::vector<int>& order, double time,
                              const Collective& collective) {
   constexpr int fields = 4;
   const long long size = static_cast<long long>(order.size());
@@ -306,7 +308,8 @@ long long datasetSize(hid_t file, const char* name) {
 
 }  // namespace
 
-long long writeParticleFile(const std::string& path, const HostParticles& block, double time,
+template <int Dim>
+long long writeParticleFile(const std::string& path, const HostParticles<Dim>& block, double time,
                             const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const ParticleFileExtras& extras) {
   silenceHdf5ErrorStack();
   const Collective collective{rawCommunicator(comm), comm->getRank(), comm->getSize(), path};
@@ -317,7 +320,7 @@ long long writeParticleFile(const std::string& path, const HostParticles& block,
                                 " owners for a block of " + std::to_string(order.size()) + " particles");
   }
 
-  std::vector<double> coordinates(2 * order.size()), velocity(2 * order.size()), pressure(order.size()),
+  std::vector<double> coordinates(Dim * order.size()), velocity(Dim * order.size()), pressure(order.size()),
       numberDensity(order.size());
   std::vector<int> kind(order.size()), freeSurface(order.size()), owner;
   std::vector<long long> id(order.size());
@@ -328,10 +331,10 @@ long long writeParticleFile(const std::string& path, const HostParticles& block,
   for (std::size_t row = 0; row < order.size(); ++row) {
     const int i = order[row];
     // Indexed through the views, not their data pointers, so any view layout works.
-    coordinates[2 * row] = block.position(i, 0);
-    coordinates[2 * row + 1] = block.position(i, 1);
-    velocity[2 * row] = block.velocity(i, 0);
-    velocity[2 * row + 1] = block.velocity(i, 1);
+    for (int d = 0; d < Dim; ++d) {
+      coordinates[Dim * row + d] = block.position(i, d);
+      velocity[Dim * row + d] = block.velocity(i, d);
+    }
     pressure[row] = block.pressure(i);
     numberDensity[row] = block.numberDensity(i);
     kind[row] = block.kind(i);
@@ -355,8 +358,8 @@ long long writeParticleFile(const std::string& path, const HostParticles& block,
         writeDataset(fileId, untimed, collectiveTransfer, collective, name, fileType, memoryType, values, where,
                      columns);
       };
-      dataset("coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, coordinates, 2, rows);
-      dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, velocity, 2, rows);
+      dataset("coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, coordinates, Dim, rows);
+      dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, velocity, Dim, rows);
       dataset("pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, pressure, 1, rows);
       dataset("number_density", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, numberDensity, 1, rows);
       dataset("kind", H5T_STD_I32LE, H5T_NATIVE_INT, kind, 1, rows);
@@ -397,11 +400,12 @@ long long writeParticleFile(const std::string& path, const HostParticles& block,
   return static_cast<long long>(rows.total);
 }
 
-ParticleFileContents readParticleFile(const std::string& path, const std::vector<std::string>& textNames) {
+template <int Dim>
+ParticleFileContents<Dim> readParticleFile(const std::string& path, const std::vector<std::string>& textNames) {
   silenceHdf5ErrorStack();
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("trimps::readParticleFile: cannot open '" + path + "'");
-  ParticleFileContents contents;
+  ParticleFileContents<Dim> contents;
   try {
     const long long n = datasetSize(file, "id");
     if (n < 0 || n > INT_MAX) throw std::runtime_error("trimps::readParticleFile: no valid /id in '" + path + "'");
@@ -409,8 +413,8 @@ ParticleFileContents readParticleFile(const std::string& path, const std::vector
     std::vector<double> coordinates, velocity, pressure, numberDensity;
     std::vector<int> kind, freeSurface;
     std::vector<long long> id;
-    readDataset(file, path, "coordinates", H5T_NATIVE_DOUBLE, coordinates, 2 * count);
-    readDataset(file, path, "velocity", H5T_NATIVE_DOUBLE, velocity, 2 * count);
+    readDataset(file, path, "coordinates", H5T_NATIVE_DOUBLE, coordinates, Dim * count);
+    readDataset(file, path, "velocity", H5T_NATIVE_DOUBLE, velocity, Dim * count);
     readDataset(file, path, "pressure", H5T_NATIVE_DOUBLE, pressure, count);
     readDataset(file, path, "number_density", H5T_NATIVE_DOUBLE, numberDensity, count);
     readDataset(file, path, "kind", H5T_NATIVE_INT, kind, count);
@@ -429,13 +433,13 @@ ParticleFileContents readParticleFile(const std::string& path, const std::vector
     if (attribute >= 0) H5Aclose(attribute);
     if (status < 0) throw std::runtime_error("trimps::readParticleFile: cannot read the time of '" + path + "'");
 
-    HostParticles& p = contents.particles;
-    p = HostParticles(static_cast<int>(count));
+    HostParticles<Dim>& p = contents.particles;
+    p = HostParticles<Dim>(static_cast<int>(count));
     for (std::size_t i = 0; i < count; ++i) {
-      p.position(i, 0) = coordinates[2 * i];
-      p.position(i, 1) = coordinates[2 * i + 1];
-      p.velocity(i, 0) = velocity[2 * i];
-      p.velocity(i, 1) = velocity[2 * i + 1];
+      for (int d = 0; d < Dim; ++d) {
+        p.position(i, d) = coordinates[Dim * i + d];
+        p.velocity(i, d) = velocity[Dim * i + d];
+      }
       p.pressure(i) = pressure[i];
       p.numberDensity(i) = numberDensity[i];
       p.kind(i) = kind[i];
@@ -449,5 +453,12 @@ ParticleFileContents readParticleFile(const std::string& path, const std::vector
   H5Fclose(file);
   return contents;
 }
+
+template long long writeParticleFile(const std::string&, const HostParticles<2>&, double,
+                                     const Teuchos::RCP<const Teuchos::Comm<int>>&, const ParticleFileExtras&);
+template long long writeParticleFile(const std::string&, const HostParticles<3>&, double,
+                                     const Teuchos::RCP<const Teuchos::Comm<int>>&, const ParticleFileExtras&);
+template ParticleFileContents<2> readParticleFile(const std::string&, const std::vector<std::string>&);
+template ParticleFileContents<3> readParticleFile(const std::string&, const std::vector<std::string>&);
 
 }  // namespace trimps

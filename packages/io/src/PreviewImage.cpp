@@ -41,16 +41,19 @@ void raiseRootFailure(const Teuchos::Comm<int>& comm, const std::string& rootFai
 
 }  // namespace
 
-void writePreviewImage(const std::string& path, const ParticleSet& particles, double spacing,
+template <int Dim>
+void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particles, double spacing,
                        const std::vector<PreviewMarker>& markers, const Teuchos::Comm<int>& comm) {
+  // The picture's axes: x and the vertical axis (the last), so a 3D set is seen from the side.
+  const int axis[2] = {0, Dim - 1};
   const auto position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.position);
   const auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.kind);
   const int owned = particles.numOwned;
   double lo[2] = {1.0e300, 1.0e300}, hi[2] = {-1.0e300, -1.0e300};
   for (int i = 0; i < owned; ++i) {
     for (int d = 0; d < 2; ++d) {
-      lo[d] = std::min(lo[d], position(i, d));
-      hi[d] = std::max(hi[d], position(i, d));
+      lo[d] = std::min(lo[d], position(i, axis[d]));
+      hi[d] = std::max(hi[d], position(i, axis[d]));
     }
   }
   const double l0 = spacing;
@@ -81,7 +84,7 @@ void writePreviewImage(const std::string& path, const ParticleSet& particles, do
     }
   };
   const double dot = std::max(0.8, 0.45 * l0 * scale);
-  for (int i = 0; i < owned; ++i) plot(position(i, 0), position(i, 1), dot, codeOfKind(kind(i)));
+  for (int i = 0; i < owned; ++i) plot(position(i, axis[0]), position(i, axis[1]), dot, codeOfKind(kind(i)));
   if (comm.getRank() == 0) {  // a cross per marker, larger than a particle
     const int arm = static_cast<int>(std::max(6.0, 1.5 * dot));
     for (const PreviewMarker& marker : markers) {
@@ -109,5 +112,10 @@ void writePreviewImage(const std::string& path, const ParticleSet& particles, do
   }
   raiseRootFailure(comm, failure);
 }
+
+template void writePreviewImage(const std::string&, const ParticleSet<2>&, double, const std::vector<PreviewMarker>&,
+                                const Teuchos::Comm<int>&);
+template void writePreviewImage(const std::string&, const ParticleSet<3>&, double, const std::vector<PreviewMarker>&,
+                                const Teuchos::Comm<int>&);
 
 }  // namespace trimps

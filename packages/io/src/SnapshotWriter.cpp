@@ -45,24 +45,24 @@ void appendAttribute(std::ostringstream& xml, const char* name, const char* attr
   xml << "        </Attribute>\n";
 }
 
-//! The XDMF <Grid> of one snapshot. file: the snapshot's path relative to the index, so that the
-//! run directory can be moved.
-std::string gridElement(const std::string& file, double time, long long particleCount) {
+//! The XDMF <Grid> of one snapshot of dimension 2 (geometry XY) or 3 (XYZ). file: the snapshot's
+//! path relative to the index, so that the run directory can be moved.
+std::string gridElement(const std::string& file, double time, long long particleCount, int dimension) {
   const std::string n = std::to_string(particleCount);
-  const std::string n2 = n + " 2";
+  const std::string n2 = n + " " + std::to_string(dimension);
   std::ostringstream xml;
   xml << "      <Grid Name=\"" << fs::path(file).stem().string() << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << roundTripText(time) << "\"/>\n"
       << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
   appendDataItem(xml, "          ", n, "Int", 4, file, "connectivity");
   xml << "        </Topology>\n"
-      << "        <Geometry GeometryType=\"XY\">\n";
+      << "        <Geometry GeometryType=\"" << (dimension == 3 ? "XYZ" : "XY") << "\">\n";
   appendDataItem(xml, "          ", n2, "Float", 8, file, "coordinates");
   xml << "        </Geometry>\n";
   appendAttribute(xml, "pressure", "Scalar", n, "Float", 8, file, "pressure");
-  // Two components, as stored: ParaView 5.11's Xdmf3 readers (the default for .xdmf) read it as a
-  // 2-component array, its XDMF (Xdmf2) reader pads it to 3 components with a zero z. A 3-component
-  // XDMF Function (JOIN) would suit glyphs, but the Xdmf3 readers drop such an attribute.
+  // Dim components, as stored. In 2D, ParaView 5.11's Xdmf3 readers (the default for .xdmf) read
+  // it as a 2-component array, its XDMF (Xdmf2) reader pads it to 3 components with a zero z. A
+  // 3-component XDMF Function (JOIN) would suit glyphs, but the Xdmf3 readers drop such an attribute.
   appendAttribute(xml, "velocity", "Vector", n2, "Float", 8, file, "velocity");
   appendAttribute(xml, "number_density", "Scalar", n, "Float", 8, file, "number_density");
   appendAttribute(xml, "kind", "Scalar", n, "Int", 4, file, "kind");
@@ -170,11 +170,12 @@ std::string SnapshotWriter::snapshotPath(int index) const {
   return (fs::path(directory_) / names_.snapshot(index)).string();
 }
 
-void SnapshotWriter::write(const HostParticles& block, double time) {
+template <int Dim>
+void SnapshotWriter::write(const HostParticles<Dim>& block, double time) {
   const int index = snapshotCount();
   const long long rows = writeParticleFile(snapshotPath(index), block, time, comm_);
   if (comm_->getRank() == 0) {
-    gridElements_ += gridElement(names_.snapshot(index), time, rows);
+    gridElements_ += gridElement(names_.snapshot(index), time, rows, Dim);
   }
   ++snapshotCount_;
   writeIndex();
@@ -194,5 +195,8 @@ void SnapshotWriter::writeIndex() const {
   failure = broadcastFromRoot(rawCommunicator(comm_), failure);
   if (!failure.empty()) throw std::runtime_error(failure);
 }
+
+template void SnapshotWriter::write(const HostParticles<2>&, double);
+template void SnapshotWriter::write(const HostParticles<3>&, double);
 
 }  // namespace trimps

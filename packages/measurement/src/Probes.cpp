@@ -9,7 +9,8 @@
 
 namespace trimps {
 
-std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet& particles, const Comm& comm) {
+std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet<2>& particles,
+                                   const Comm& comm) {
   const auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.globalId);
   const auto pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.pressure);
   const long long* begin = ids.data();

@@ -66,7 +66,7 @@ double surgeFront(const Positions& position, const Kinds& kind, int n, double l0
 
 }  // namespace
 
-std::vector<double> Sensors::evaluate(const ParticleSet& particles, const Comm& comm) const {
+std::vector<double> Sensors::evaluate(const ParticleSet<2>& particles, const Comm& comm) const {
   const auto position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.position);
   const auto pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.pressure);
   const auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.kind);

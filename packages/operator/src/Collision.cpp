@@ -3,38 +3,45 @@
 
 namespace trimps {
 
-int applyCollisions(const CellList& neighbors, double collisionRadius, double restitution, double dt,
-                    const IntView& kind, const VectorView& velocity, const VectorView& position,
-                    const VectorView& velocityChange) {
+template <int Dim>
+int applyCollisions(const CellList<Dim>& neighbors, double collisionRadius, double restitution, double dt,
+                    const IntView& kind, const VectorView<Dim>& velocity, const VectorView<Dim>& position,
+                    const VectorView<Dim>& velocityChange) {
   int collisions = 0;
   Kokkos::parallel_reduce(
       "trimps::Collision", RangePolicy(0, neighbors.size()),
       KOKKOS_LAMBDA(const int i, int& count) {
-        double dux = 0.0, duy = 0.0;
+        SpaceVector<Dim> du = SpaceVector<Dim>::zero();
         if (isFluid(kind(i))) {
-          neighbors.forEachNeighbor(i, collisionRadius, [&](int j, double dx, double dy, double r) {
-            const double ex = dx / r, ey = dy / r;
-            const double approach = (velocity(j, 0) - velocity(i, 0)) * ex + (velocity(j, 1) - velocity(i, 1)) * ey;
+          neighbors.forEachNeighbor(i, collisionRadius, [&](int j, const SpaceVector<Dim>& rij, double r) {
+            SpaceVector<Dim> e;
+            for (int d = 0; d < Dim; ++d) e[d] = rij[d] / r;
+            double approach = (velocity(j, 0) - velocity(i, 0)) * e[0];
+            for (int d = 1; d < Dim; ++d) approach += (velocity(j, d) - velocity(i, d)) * e[d];
             if (approach >= 0.0) return;
             const double share = isFluid(kind(j)) ? 0.5 * (1.0 + restitution) : (1.0 + restitution);
-            dux += share * approach * ex;
-            duy += share * approach * ey;
+            for (int d = 0; d < Dim; ++d) du[d] += share * approach * e[d];
             ++count;
           });
         }
-        velocityChange(i, 0) = dux;
-        velocityChange(i, 1) = duy;
+        for (int d = 0; d < Dim; ++d) velocityChange(i, d) = du[d];
       },
       collisions);
   if (collisions == 0) return 0;
   Kokkos::parallel_for(
       "trimps::CollisionUpdate", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
-        velocity(i, 0) += velocityChange(i, 0);
-        velocity(i, 1) += velocityChange(i, 1);
-        position(i, 0) += dt * velocityChange(i, 0);
-        position(i, 1) += dt * velocityChange(i, 1);
+        for (int d = 0; d < Dim; ++d) velocity(i, d) += velocityChange(i, d);
+        for (int d = 0; d < Dim; ++d) position(i, d) += dt * velocityChange(i, d);
       });
   return collisions;
 }
+
+// Both dimensions.
+template int applyCollisions(const CellList<2>& neighbors, double collisionRadius, double restitution, double dt,
+                             const IntView& kind, const VectorView<2>& velocity, const VectorView<2>& position,
+                             const VectorView<2>& velocityChange);
+template int applyCollisions(const CellList<3>& neighbors, double collisionRadius, double restitution, double dt,
+                             const IntView& kind, const VectorView<3>& velocity, const VectorView<3>& position,
+                             const VectorView<3>& velocityChange);
 
 }  // namespace trimps

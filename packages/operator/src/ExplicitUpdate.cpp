@@ -5,44 +5,62 @@
 
 namespace trimps {
 
-void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX, double gravityY,
-                                const IntView& kind, const VectorView& velocity, const VectorView& position) {
+template <int Dim>
+void predictVelocityAndPosition(double dt, const VectorView<Dim>& viscousAcceleration, const SpaceVector<Dim>& gravity,
+                                const IntView& kind, const VectorView<Dim>& velocity, const VectorView<Dim>& position) {
   Kokkos::parallel_for(
       "trimps::Prediction", RangePolicy(0, kind.extent(0)), KOKKOS_LAMBDA(const int i) {
         if (!isFluid(kind(i))) return;
-        velocity(i, 0) += dt * (viscousAcceleration(i, 0) + gravityX);
-        velocity(i, 1) += dt * (viscousAcceleration(i, 1) + gravityY);
-        position(i, 0) += dt * velocity(i, 0);
-        position(i, 1) += dt * velocity(i, 1);
+        for (int d = 0; d < Dim; ++d) velocity(i, d) += dt * (viscousAcceleration(i, d) + gravity[d]);
+        for (int d = 0; d < Dim; ++d) position(i, d) += dt * velocity(i, d);
       });
 }
 
-void correctVelocityAndPosition(double dt, double density, const VectorView& pressureGradient, const IntView& kind,
-                                const VectorView& velocity, const VectorView& position) {
+template <int Dim>
+void correctVelocityAndPosition(double dt, double density, const VectorView<Dim>& pressureGradient, const IntView& kind,
+                                const VectorView<Dim>& velocity, const VectorView<Dim>& position) {
   const double factor = -dt / density;
   Kokkos::parallel_for(
       "trimps::Correction", RangePolicy(0, kind.extent(0)), KOKKOS_LAMBDA(const int i) {
         if (!isFluid(kind(i))) return;
-        const double ux = factor * pressureGradient(i, 0);
-        const double uy = factor * pressureGradient(i, 1);
-        velocity(i, 0) += ux;
-        velocity(i, 1) += uy;
-        position(i, 0) += dt * ux;
-        position(i, 1) += dt * uy;
+        for (int d = 0; d < Dim; ++d) {
+          const double change = factor * pressureGradient(i, d);
+          velocity(i, d) += change;
+          position(i, d) += dt * change;
+        }
       });
 }
 
-double maximumFluidSpeed(const VectorView& velocity, const IntView& kind) {
+template <int Dim>
+double maximumFluidSpeed(const VectorView<Dim>& velocity, const IntView& kind) {
   double fastest = 0.0;
   Kokkos::parallel_reduce(
       "trimps::MaximumSpeed", RangePolicy(0, kind.extent(0)),
       KOKKOS_LAMBDA(const int i, double& m) {
         if (!isFluid(kind(i))) return;
-        const double s = std::sqrt(velocity(i, 0) * velocity(i, 0) + velocity(i, 1) * velocity(i, 1));
+        double speed2 = velocity(i, 0) * velocity(i, 0);
+        for (int d = 1; d < Dim; ++d) speed2 += velocity(i, d) * velocity(i, d);
+        const double s = std::sqrt(speed2);
         m = s > m ? s : m;
       },
       Kokkos::Max<double>(fastest));
   return fastest;
 }
+
+// Both dimensions.
+template void predictVelocityAndPosition(double dt, const VectorView<2>& viscousAcceleration,
+                                         const SpaceVector<2>& gravity, const IntView& kind,
+                                         const VectorView<2>& velocity, const VectorView<2>& position);
+template void correctVelocityAndPosition(double dt, double density, const VectorView<2>& pressureGradient,
+                                         const IntView& kind, const VectorView<2>& velocity,
+                                         const VectorView<2>& position);
+template double maximumFluidSpeed(const VectorView<2>& velocity, const IntView& kind);
+template void predictVelocityAndPosition(double dt, const VectorView<3>& viscousAcceleration,
+                                         const SpaceVector<3>& gravity, const IntView& kind,
+                                         const VectorView<3>& velocity, const VectorView<3>& position);
+template void correctVelocityAndPosition(double dt, double density, const VectorView<3>& pressureGradient,
+                                         const IntView& kind, const VectorView<3>& velocity,
+                                         const VectorView<3>& position);
+template double maximumFluidSpeed(const VectorView<3>& velocity, const IntView& kind);
 
 }  // namespace trimps

@@ -20,23 +20,23 @@ int detectFreeSurface(const ScalarView& numberDensity, const IntView& kind, doub
   return count;
 }
 
-void auxiliaryVector(const CellList& neighbors, const LatticeConstants& kernel, const VectorView& asymmetry) {
+template <int Dim>
+void auxiliaryVector(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const VectorView<Dim>& asymmetry) {
   const double radius = kernel.radius;
   const double inverseN0 = 1.0 / kernel.numberDensity;
   Kokkos::parallel_for(
       "trimps::AuxiliaryVector", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
-        double fx = 0.0, fy = 0.0;
-        neighbors.forEachNeighbor(i, radius, [&](int, double dx, double dy, double r) {
+        SpaceVector<Dim> f = SpaceVector<Dim>::zero();
+        neighbors.forEachNeighbor(i, radius, [&](int, const SpaceVector<Dim>& rij, double r) {
           const double s = weight(r, radius) / r;
-          fx += s * dx;
-          fy += s * dy;
+          for (int d = 0; d < Dim; ++d) f[d] += s * rij[d];
         });
-        asymmetry(i, 0) = inverseN0 * fx;
-        asymmetry(i, 1) = inverseN0 * fy;
+        for (int d = 0; d < Dim; ++d) asymmetry(i, d) = inverseN0 * f[d];
       });
 }
 
-int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView& asymmetry, const IntView& kind,
+template <int Dim>
+int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView<Dim>& asymmetry, const IntView& kind,
                                  const LatticeConstants& kernel, double threshold, double asymmetryThreshold,
                                  double thinFilmThreshold, const IntView& freeSurface) {
   const double limit = threshold * kernel.numberDensity;
@@ -48,7 +48,7 @@ int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorVi
       "trimps::FreeSurfaceByAsymmetry", RangePolicy(0, freeSurface.extent(0)),
       KOKKOS_LAMBDA(const int i, int& flagged) {
         const double n = numberDensity(i);
-        const double f2 = asymmetry(i, 0) * asymmetry(i, 0) + asymmetry(i, 1) * asymmetry(i, 1);
+        const double f2 = squaredNorm(vectorAt(asymmetry, i));
         const int onSurface = carriesPressure(kind(i)) && n < limit && (f2 >= pull2 || n < film) ? 1 : 0;
         freeSurface(i) = onSurface;
         flagged += onSurface;
@@ -57,7 +57,8 @@ int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorVi
   return count;
 }
 
-int markSpacePotential(const VectorView& asymmetry, const LatticeConstants& kernel, double asymmetryThreshold,
+template <int Dim>
+int markSpacePotential(const VectorView<Dim>& asymmetry, const LatticeConstants& kernel, double asymmetryThreshold,
                        const IntView& freeSurface) {
   const double pull = asymmetryThreshold * kernel.flatSurfaceAsymmetry;
   const double pull2 = pull * pull;
@@ -65,7 +66,7 @@ int markSpacePotential(const VectorView& asymmetry, const LatticeConstants& kern
   Kokkos::parallel_reduce(
       "trimps::MarkSpacePotential", RangePolicy(0, freeSurface.extent(0)),
       KOKKOS_LAMBDA(const int i, int& marked) {
-        const double f2 = asymmetry(i, 0) * asymmetry(i, 0) + asymmetry(i, 1) * asymmetry(i, 1);
+        const double f2 = squaredNorm(vectorAt(asymmetry, i));
         if (freeSurface(i) == surfaceDirichlet && f2 >= pull2) {
           freeSurface(i) = surfaceSpacePotential;
           ++marked;
@@ -74,5 +75,23 @@ int markSpacePotential(const VectorView& asymmetry, const LatticeConstants& kern
       count);
   return count;
 }
+
+// Both dimensions.
+template void auxiliaryVector(const CellList<2>& neighbors, const LatticeConstants& kernel,
+                              const VectorView<2>& asymmetry);
+template int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView<2>& asymmetry,
+                                          const IntView& kind, const LatticeConstants& kernel, double threshold,
+                                          double asymmetryThreshold, double thinFilmThreshold,
+                                          const IntView& freeSurface);
+template int markSpacePotential(const VectorView<2>& asymmetry, const LatticeConstants& kernel,
+                                double asymmetryThreshold, const IntView& freeSurface);
+template void auxiliaryVector(const CellList<3>& neighbors, const LatticeConstants& kernel,
+                              const VectorView<3>& asymmetry);
+template int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView<3>& asymmetry,
+                                          const IntView& kind, const LatticeConstants& kernel, double threshold,
+                                          double asymmetryThreshold, double thinFilmThreshold,
+                                          const IntView& freeSurface);
+template int markSpacePotential(const VectorView<3>& asymmetry, const LatticeConstants& kernel,
+                                double asymmetryThreshold, const IntView& freeSurface);
 
 }  // namespace trimps

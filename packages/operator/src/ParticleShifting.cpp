@@ -3,14 +3,16 @@
 
 #include <cmath>
 
+#include "SymmetricMatrix.hpp"
 #include "trimps/particles/WeightFunction.hpp"
 
 namespace trimps {
 
-ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing,
+template <int Dim>
+ShiftReport shiftParticles(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double spacing,
                            double coefficient, double limit, double dt, const IntView& kind, const IntView& freeSurface,
-                           const VectorView& velocity, const VectorView& position, const VectorView& shift,
-                           const VectorView& velocityChange) {
+                           const VectorView<Dim>& velocity, const VectorView<Dim>& position,
+                           const VectorView<Dim>& shift, const VectorView<Dim>& velocityChange) {
   const double radius = kernel.radius;
   const double inverseN0 = 1.0 / kernel.numberDensity;
   const double largest = limit * spacing;
@@ -19,37 +21,33 @@ ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& ke
   Kokkos::parallel_reduce(
       "trimps::ShiftVector", RangePolicy(0, neighbors.size()),
       KOKKOS_LAMBDA(const int i, int& count, double& longest) {
-        shift(i, 0) = 0.0;
-        shift(i, 1) = 0.0;
+        for (int d = 0; d < Dim; ++d) shift(i, d) = 0.0;
         if (!isFluid(kind(i))) return;
-        double cx = 0.0, cy = 0.0, fx = 0.0, fy = 0.0;
+        SpaceVector<Dim> concentration = SpaceVector<Dim>::zero(), f = SpaceVector<Dim>::zero();
         bool nearSurface = freeSurface(i) != 0;
-        neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
+        neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
           const double c = radius / (r * r * r);
-          cx += c * dx;
-          cy += c * dy;
+          for (int d = 0; d < Dim; ++d) concentration[d] += c * rij[d];
           const double w = weight(r, radius);
-          fx += w * dx / r;
-          fy += w * dy / r;
+          for (int d = 0; d < Dim; ++d) f[d] += w * rij[d] / r;
           nearSurface = nearSurface || freeSurface(j) != 0;
         });
-        const double speed = std::sqrt(velocity(i, 0) * velocity(i, 0) + velocity(i, 1) * velocity(i, 1));
-        double sx = -diffusion * speed * inverseN0 * cx;
-        double sy = -diffusion * speed * inverseN0 * cy;
-        const double f = std::sqrt(fx * fx + fy * fy);
-        if (nearSurface && f > 0.0) {  // keep only the tangential part: e = -F / |F| is the normal
-          const double ex = fx / f, ey = fy / f;
-          const double normal = sx * ex + sy * ey;
-          sx -= normal * ex;
-          sy -= normal * ey;
+        const double speed = std::sqrt(squaredNorm(vectorAt(velocity, i)));
+        SpaceVector<Dim> s;
+        for (int d = 0; d < Dim; ++d) s[d] = -diffusion * speed * inverseN0 * concentration[d];
+        const double fLength = std::sqrt(squaredNorm(f));
+        if (nearSurface && fLength > 0.0) {  // keep only the tangential part: e = -F / |F| is the normal
+          SpaceVector<Dim> e;
+          for (int d = 0; d < Dim; ++d) e[d] = f[d] / fLength;
+          double normal = s[0] * e[0];
+          for (int d = 1; d < Dim; ++d) normal += s[d] * e[d];
+          for (int d = 0; d < Dim; ++d) s[d] -= normal * e[d];
         }
-        const double length = std::sqrt(sx * sx + sy * sy);
+        const double length = std::sqrt(squaredNorm(s));
         if (length > largest) {
-          sx *= largest / length;
-          sy *= largest / length;
+          for (int d = 0; d < Dim; ++d) s[d] *= largest / length;
         }
-        shift(i, 0) = sx;
-        shift(i, 1) = sy;
+        for (int d = 0; d < Dim; ++d) shift(i, d) = s[d];
         if (length > 0.0) ++count;
         const double moved = length < largest ? length : largest;
         longest = moved > longest ? moved : longest;
@@ -58,42 +56,62 @@ ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& ke
   // The velocity at the new position, from the velocities before any particle moved.
   Kokkos::parallel_for(
       "trimps::ShiftVelocityCorrection", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
-        velocityChange(i, 0) = 0.0;
-        velocityChange(i, 1) = 0.0;
-        if (!isFluid(kind(i)) || (shift(i, 0) == 0.0 && shift(i, 1) == 0.0)) return;
+        for (int d = 0; d < Dim; ++d) velocityChange(i, d) = 0.0;
+        bool shifted = false;
+        for (int d = 0; d < Dim; ++d) shifted = shifted || shift(i, d) != 0.0;
+        if (!isFluid(kind(i)) || !shifted) return;
         // grad u = B M^{-1}: B_ab = sum s du_a dx_b, M_bc = sum s dx_b dx_c (s = w / r^2) over the fluid
-        // neighbours, exact for a linear velocity on any arrangement that spans the plane (the
+        // neighbours, exact for a linear velocity on any arrangement that spans the space (the
         // corrective matrix of GC, with the fluid's own neighbours: wall velocities are not the flow's).
-        double bxx = 0.0, bxy = 0.0, byx = 0.0, byy = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
-        neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
+        double b[Dim][Dim] = {};
+        SymmetricMatrix<Dim> m = SymmetricMatrix<Dim>::zero();
+        neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
           if (!isFluid(kind(j))) return;
           const double s = weight(r, radius) / (r * r);
-          const double du = velocity(j, 0) - velocity(i, 0), dv = velocity(j, 1) - velocity(i, 1);
-          bxx += s * du * dx;
-          bxy += s * du * dy;
-          byx += s * dv * dx;
-          byy += s * dv * dy;
-          mxx += s * dx * dx;
-          mxy += s * dx * dy;
-          myy += s * dy * dy;
+          for (int a = 0; a < Dim; ++a) {
+            const double du = velocity(j, a) - velocity(i, a);
+            for (int c = 0; c < Dim; ++c) b[a][c] += s * du * rij[c];
+          }
+          for (int a = 0; a < Dim; ++a) {
+            for (int c = a; c < Dim; ++c) m(a, c) += s * rij[a] * rij[c];
+          }
         });
-        const double det = mxx * myy - mxy * mxy;
-        const double trace = mxx + myy;
-        if (!(det > 0.01 * 0.25 * trace * trace)) return;  // neighbours along one line only: no correction
-        const double ixx = myy / det, ixy = -mxy / det, iyy = mxx / det;
-        const double gxx = bxx * ixx + bxy * ixy, gxy = bxx * ixy + bxy * iyy;  // g_ab = d u_a / d x_b
-        const double gyx = byx * ixx + byy * ixy, gyy = byx * ixy + byy * iyy;
-        velocityChange(i, 0) = gxx * shift(i, 0) + gxy * shift(i, 1);
-        velocityChange(i, 1) = gyx * shift(i, 0) + gyy * shift(i, 1);
+        // Neighbours along one line (or plane, in 3D) only: no correction. The determinant is
+        // judged against the isotropic matrix of the same trace; in 2D, (trace / 2)^2 as written.
+        const double det = determinant(m);
+        double trace = m(0, 0);
+        for (int d = 1; d < Dim; ++d) trace += m(d, d);
+        const double threshold = Dim == 2 ? 0.01 * 0.25 * trace * trace : 0.01 * isotropicDeterminant(m);
+        if (!(det > threshold)) return;
+        const SymmetricMatrix<Dim> inverseM = inverse(m, det);
+        for (int a = 0; a < Dim; ++a) {  // du_a = sum_c g_ac shift_c, g_ac = d u_a / d x_c = sum_e B_ae M^-1_ec
+          double change = 0.0;
+          for (int c = 0; c < Dim; ++c) {
+            double g = b[a][0] * inverseM(0, c);
+            for (int e = 1; e < Dim; ++e) g += b[a][e] * inverseM(e, c);
+            change = c == 0 ? g * shift(i, 0) : change + g * shift(i, c);
+          }
+          velocityChange(i, a) = change;
+        }
       });
   Kokkos::parallel_for(
       "trimps::ShiftUpdate", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
-        position(i, 0) += shift(i, 0);
-        position(i, 1) += shift(i, 1);
-        velocity(i, 0) += velocityChange(i, 0);
-        velocity(i, 1) += velocityChange(i, 1);
+        for (int d = 0; d < Dim; ++d) position(i, d) += shift(i, d);
+        for (int d = 0; d < Dim; ++d) velocity(i, d) += velocityChange(i, d);
       });
   return report;
 }
+
+// Both dimensions.
+template ShiftReport shiftParticles(const CellList<2>& neighbors, const LatticeConstants& kernel, double spacing,
+                                    double coefficient, double limit, double dt, const IntView& kind,
+                                    const IntView& freeSurface, const VectorView<2>& velocity,
+                                    const VectorView<2>& position, const VectorView<2>& shift,
+                                    const VectorView<2>& velocityChange);
+template ShiftReport shiftParticles(const CellList<3>& neighbors, const LatticeConstants& kernel, double spacing,
+                                    double coefficient, double limit, double dt, const IntView& kind,
+                                    const IntView& freeSurface, const VectorView<3>& velocity,
+                                    const VectorView<3>& position, const VectorView<3>& shift,
+                                    const VectorView<3>& velocityChange);
 
 }  // namespace trimps

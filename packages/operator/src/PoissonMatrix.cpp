@@ -21,7 +21,8 @@ namespace trimps {
 static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemorySpace>::accessible,
               "PoissonSystem needs host-accessible particle views");
 
-void PoissonSystem::updateParticlesWithoutUnknown(const ParticleSet& particles) {
+template <int Dim>
+void PoissonSystem::updateParticlesWithoutUnknown(const ParticleSet<Dim>& particles) {
   // The set changes only when particles are added or change kind, which a run never does: check it
   // (one reduction) and gather it anew only then.
   std::vector<long long> mine;
@@ -46,7 +47,8 @@ void PoissonSystem::updateParticlesWithoutUnknown(const ParticleSet& particles) 
   std::sort(withoutUnknown_.begin(), withoutUnknown_.end());
 }
 
-void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& halo) {
+template <int Dim>
+void PoissonSystem::numberUnknowns(const ParticleSet<Dim>& particles, const Halo& halo) {
   const int n = particles.size();
   const int numOwned = particles.numOwned;
   if (halo.numOwned() != numOwned || halo.numGhosts() != particles.numGhosts())
@@ -111,11 +113,12 @@ void PoissonSystem::numberUnknowns(const ParticleSet& particles, const Halo& hal
   numUnknowns_ = numUnknowns;
   rightHandSide_ = Teuchos::rcp(new Vector(rowMap_));
   solution_ = Teuchos::rcp(new Vector(rowMap_));
-  coordinates_ = Teuchos::rcp(new MultiVector(rowMap_, spaceDim));
+  coordinates_ = Teuchos::rcp(new MultiVector(rowMap_, Dim));
 }
 
-void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const ParticleSet& particles, double radius,
-                                         AssemblyReport& report) {
+template <int Dim>
+void PoissonSystem::markIsolatedClusters(const CellList<Dim>& neighbors, const ParticleSet<Dim>& particles,
+                                         double radius, AssemblyReport& report) {
   // Union-find over the local graph of non-Dirichlet unknowns (edges seen from the owned rows), then
   // label propagation across ranks: a cluster's label is the smallest global id in it, and it is
   // grounded when a member has a Dirichlet neighbour. Ghost columns import the label and flag of
@@ -133,7 +136,7 @@ void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const Partic
     const int i = particleOfUnknown_(u);
     if (dirichlet_(i)) continue;
     if (particles.freeSurface(i) == surfaceSpacePotential) touchesDirichlet[u] = 1;  // its empty side is at p = 0
-    neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double) {
+    neighbors.forEachNeighbor(i, radius, [&](int j, const auto&, double) {
       if (!carriesPressure(kind(j))) return;
       if (dirichlet_(j)) {
         touchesDirichlet[u] = 1;
@@ -196,9 +199,10 @@ void PoissonSystem::markIsolatedClusters(const CellList& neighbors, const Partic
   report.isolatedClusters = globalSum(*comm_, clusters);
 }
 
-AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const ParticleSet& particles, const Halo& halo,
-                                       const ScalarView& source, const MpsParameters& parameters, double dt,
-                                       const PoissonScheme& scheme) {
+template <int Dim>
+AssemblyReport PoissonSystem::assemble(const CellList<Dim>& neighbors, const ParticleSet<Dim>& particles,
+                                       const Halo& halo, const ScalarView& source, const MpsParameters& parameters,
+                                       double dt, const PoissonScheme& scheme) {
   if (comm_.is_null()) comm_ = halo.comm();
   AssemblyReport report;
   numberUnknowns(particles, halo);
@@ -207,7 +211,7 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
   // The coupling of a pair is factor * K(r): standard K = w (eq. 13's kernel), HL K = r_e / r^3.
   const bool higherOrder = scheme.laplacian == LaplacianModel::HigherOrder;
   const double laplacianFactor = higherOrder ? parameters.higherOrderLaplacianCoefficient / kernel.numberDensity
-                                             : 2.0 * spaceDim / (kernel.lambda * kernel.numberDensity);
+                                             : 2.0 * Dim / (kernel.lambda * kernel.numberDensity);
   const double compressibilityDiagonal = parameters.density * parameters.artificialCompressibility / (dt * dt);
   // Dirichlet rows get a diagonal of the size of an interior one, so the spectrum stays compact.
   const double latticeKernelSum = higherOrder ? kernel.higherOrderSum : kernel.numberDensity;
@@ -240,7 +244,7 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
         const int i = particleOf(row);
         int entries = 1;
         if (!dirichlet(i)) {
-          neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double) {
+          neighbors.forEachNeighbor(i, radius, [&](int j, const auto&, double) {
             if (carriesPressure(kind(j)) && !dirichlet(j)) ++entries;
           });
         }
@@ -261,12 +265,11 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
   MatrixValues values(Kokkos::view_alloc(Kokkos::WithoutInitializing, "trimps::PoissonSystem::values"), totalEntries);
   auto rhs = rightHandSide_->getLocalViewDevice(Tpetra::Access::OverwriteAll);
   auto coordinates = coordinates_->getLocalViewDevice(Tpetra::Access::OverwriteAll);
-  const VectorView position = neighbors.position();
+  const VectorView<Dim> position = neighbors.position();
   Kokkos::parallel_for(
       "trimps::PoissonMatrix::Fill", RangePolicy(0, numRows), KOKKOS_LAMBDA(const int row) {
         const int i = particleOf(row);
-        coordinates(row, 0) = position(i, 0);
-        coordinates(row, 1) = position(i, 1);
+        for (int d = 0; d < Dim; ++d) coordinates(row, d) = position(i, d);
         const size_t begin = rowPointers(row);
         size_t next = begin + 1;
         columns(begin) = row;
@@ -276,11 +279,11 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
           return;
         }
         double diagonal = compressibilityDiagonal;
-        double momentX = 0.0, momentY = 0.0;  // first moment of K over every neighbour (space potential)
-        neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
+        // The first moment of K over every neighbour (space potential).
+        SpaceVector<Dim> moment = SpaceVector<Dim>::zero();
+        neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
           const double k = higherOrder ? radius / (r * r * r) : weight(r, radius);
-          momentX += k * dx;
-          momentY += k * dy;
+          for (int d = 0; d < Dim; ++d) moment[d] += k * rij[d];
           if (!carriesPressure(kind(j))) return;
           const double coupling = laplacianFactor * k;
           diagonal += coupling;
@@ -290,7 +293,7 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
           ++next;
         });
         if (surfaceMark(i) == surfaceSpacePotential)
-          diagonal += laplacianFactor * std::sqrt(momentX * momentX + momentY * momentY) / halfSpacing;
+          diagonal += laplacianFactor * std::sqrt(squaredNorm(moment)) / halfSpacing;
         values(begin) = diagonal;
         rhs(row, 0) = -source(i);
         for (size_t a = begin + 1; a < next; ++a) {  // insertion sort: rows hold a few dozen entries
@@ -318,6 +321,11 @@ AssemblyReport PoissonSystem::assemble(const CellList& neighbors, const Particle
   report.globalNonzeros = static_cast<long long>(matrix_->getGlobalNumEntries());
   return report;
 }
+
+template AssemblyReport PoissonSystem::assemble(const CellList<2>&, const ParticleSet<2>&, const Halo&,
+                                                const ScalarView&, const MpsParameters&, double, const PoissonScheme&);
+template AssemblyReport PoissonSystem::assemble(const CellList<3>&, const ParticleSet<3>&, const Halo&,
+                                                const ScalarView&, const MpsParameters&, double, const PoissonScheme&);
 
 void PoissonSystem::setInitialGuess(const ScalarView& pressure) {
   auto x = solution_->getLocalViewDevice(Tpetra::Access::OverwriteAll);

@@ -7,6 +7,18 @@
 
 namespace trimps {
 
+namespace {
+
+//! r_ij . (u_j - u_i), x first: -r Dr/Dt of the pair.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double approachRate(const SpaceVector<Dim>& rij, const VectorView<Dim>& velocity, int i, int j) {
+  double rate = rij[0] * (velocity(j, 0) - velocity(i, 0));
+  for (int d = 1; d < Dim; ++d) rate += rij[d] * (velocity(j, d) - velocity(i, d));
+  return rate;
+}
+
+}  // namespace
+
 void sourceMPS(const ScalarView& numberDensity, const LatticeConstants& kernel, double density, double dt,
                const IntView& kind, const ScalarView& source) {
   const double n0 = kernel.numberDensity;
@@ -17,16 +29,17 @@ void sourceMPS(const ScalarView& numberDensity, const LatticeConstants& kernel, 
       });
 }
 
-void sourceHigherOrder(const CellList& neighbors, const LatticeConstants& kernel, double density, double dt,
-                       const VectorView& velocity, const IntView& kind, const ScalarView& source) {
+template <int Dim>
+void sourceHigherOrder(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double density, double dt,
+                       const VectorView<Dim>& velocity, const IntView& kind, const ScalarView& source) {
   const double radius = kernel.radius;
   const double factor = density / (kernel.numberDensity * dt);
   Kokkos::parallel_for(
       "trimps::SourceHigherOrder", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
         double sum = 0.0;
         if (carriesPressure(kind(i))) {
-          neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
-            const double approach = dx * (velocity(j, 0) - velocity(i, 0)) + dy * (velocity(j, 1) - velocity(i, 1));
+          neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
+            const double approach = approachRate(rij, velocity, i, j);
             sum += radius / (r * r * r) * approach;  // -Dw_ij/Dt, eq. (16)
           });
         }
@@ -34,15 +47,16 @@ void sourceHigherOrder(const CellList& neighbors, const LatticeConstants& kernel
       });
 }
 
-void numberDensityRate(const CellList& neighbors, const LatticeConstants& kernel, const VectorView& velocity,
+template <int Dim>
+void numberDensityRate(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const VectorView<Dim>& velocity,
                        const IntView& kind, const ScalarView& rate) {
   const double radius = kernel.radius;
   Kokkos::parallel_for(
       "trimps::NumberDensityRate", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
         double sum = 0.0;
         if (carriesPressure(kind(i))) {
-          neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
-            const double approach = dx * (velocity(j, 0) - velocity(i, 0)) + dy * (velocity(j, 1) - velocity(i, 1));
+          neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
+            const double approach = approachRate(rij, velocity, i, j);
             sum -= radius / (r * r * r) * approach;  // Dw_ij/Dt, eq. (16)
           });
         }
@@ -66,8 +80,9 @@ void addErrorCompensation(const LatticeConstants& kernel, double density, double
       });
 }
 
-void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList& neighbors,
-                   const ScalarView& numberDensity, const VectorView& velocity, const IntView& kind,
+template <int Dim>
+void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList<Dim>& neighbors,
+                   const ScalarView& numberDensity, const VectorView<Dim>& velocity, const IntView& kind,
                    const ScalarView& work, const ScalarView& source, const IntView& freeSurface,
                    bool wallDivergenceOnly) {
   const auto& kernel = parameters.numberDensityKernel;
@@ -95,5 +110,23 @@ void poissonSource(SourceModel model, const MpsParameters& parameters, double dt
       "trimps::SourceOffSurface", RangePolicy(0, source.extent(0)),
       KOKKOS_LAMBDA(const int i) { source(i) = freeSurface(i) != 0 ? 0.0 : source(i); });
 }
+
+// Both dimensions.
+template void sourceHigherOrder(const CellList<2>& neighbors, const LatticeConstants& kernel, double density, double dt,
+                                const VectorView<2>& velocity, const IntView& kind, const ScalarView& source);
+template void numberDensityRate(const CellList<2>& neighbors, const LatticeConstants& kernel,
+                                const VectorView<2>& velocity, const IntView& kind, const ScalarView& rate);
+template void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList<2>& neighbors,
+                            const ScalarView& numberDensity, const VectorView<2>& velocity, const IntView& kind,
+                            const ScalarView& work, const ScalarView& source, const IntView& freeSurface,
+                            bool wallDivergenceOnly);
+template void sourceHigherOrder(const CellList<3>& neighbors, const LatticeConstants& kernel, double density, double dt,
+                                const VectorView<3>& velocity, const IntView& kind, const ScalarView& source);
+template void numberDensityRate(const CellList<3>& neighbors, const LatticeConstants& kernel,
+                                const VectorView<3>& velocity, const IntView& kind, const ScalarView& rate);
+template void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList<3>& neighbors,
+                            const ScalarView& numberDensity, const VectorView<3>& velocity, const IntView& kind,
+                            const ScalarView& work, const ScalarView& source, const IntView& freeSurface,
+                            bool wallDivergenceOnly);
 
 }  // namespace trimps

@@ -10,12 +10,13 @@
 
 namespace trimps {
 
-void pressureMinimum(const CellList& neighbors, double radius, const ScalarView& pressure, const IntView& kind,
+template <int Dim>
+void pressureMinimum(const CellList<Dim>& neighbors, double radius, const ScalarView& pressure, const IntView& kind,
                      const ScalarView& minimum) {
   Kokkos::parallel_for(
       "trimps::PressureMinimum", RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
         double lowest = pressure(i);  // eq. (3): over i and J_i = {j : w(r_ij) != 0}
-        neighbors.forEachNeighbor(i, radius, [&](int j, double, double, double) {
+        neighbors.forEachNeighbor(i, radius, [&](int j, const auto&, double) {
           if (carriesPressure(kind(j)) && pressure(j) < lowest) lowest = pressure(j);
         });
         minimum(i) = lowest;
@@ -37,55 +38,57 @@ namespace {
 
 // <grad p>_i = (d / n0) sum_j P_ij w(r_ij) r_ij / r^2 over the pressure-carrying neighbours; the three
 // forms differ only in the pair term P_ij = pairTerm(i, j).
-template <class PairTerm>
-void sumPairTerms(const char* label, const CellList& neighbors, const LatticeConstants& kernel, const IntView& kind,
-                  const VectorView& gradient, PairTerm pairTerm) {
+template <int Dim, class PairTerm>
+void sumPairTerms(const char* label, const CellList<Dim>& neighbors, const LatticeConstants& kernel,
+                  const IntView& kind, const VectorView<Dim>& gradient, PairTerm pairTerm) {
   const double radius = kernel.radius;
-  const double coefficient = spaceDim / kernel.numberDensity;
+  const double coefficient = Dim / kernel.numberDensity;
   Kokkos::parallel_for(
       label, RangePolicy(0, neighbors.size()), KOKKOS_LAMBDA(const int i) {
-        double gx = 0.0, gy = 0.0;
+        SpaceVector<Dim> g = SpaceVector<Dim>::zero();
         if (carriesPressure(kind(i))) {
-          neighbors.forEachNeighbor(i, radius, [&](int j, double dx, double dy, double r) {
+          neighbors.forEachNeighbor(i, radius, [&](int j, const SpaceVector<Dim>& rij, double r) {
             if (!carriesPressure(kind(j))) return;
             const double term = pairTerm(i, j) * weight(r, radius) / (r * r);
-            gx += term * dx;
-            gy += term * dy;
+            for (int d = 0; d < Dim; ++d) g[d] += term * rij[d];
           });
         }
-        gradient(i, 0) = coefficient * gx;
-        gradient(i, 1) = coefficient * gy;
+        for (int d = 0; d < Dim; ++d) gradient(i, d) = coefficient * g[d];
       });
 }
 
 }  // namespace
 
-void pressureGradientMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                         const ScalarView& minimum, const IntView& kind, const VectorView& gradient) {
+template <int Dim>
+void pressureGradientMPS(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
+                         const ScalarView& minimum, const IntView& kind, const VectorView<Dim>& gradient) {
   sumPairTerms(
       "trimps::PressureGradientMPS", neighbors, kernel, kind, gradient,
       KOKKOS_LAMBDA(int i, int j) { return pressure(j) - minimum(i); });  // eq. (2)
 }
 
-void pressureGradientCMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                          const ScalarView& minimum, const IntView& kind, const VectorView& gradient) {
+template <int Dim>
+void pressureGradientCMPS(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
+                          const ScalarView& minimum, const IntView& kind, const VectorView<Dim>& gradient) {
   sumPairTerms(
       "trimps::PressureGradientCMPS", neighbors, kernel, kind, gradient, KOKKOS_LAMBDA(int i, int j) {
         return (pressure(i) + pressure(j)) - (minimum(i) + minimum(j));  // eq. (9)
       });
 }
 
-void pressureGradientDifference(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                                const IntView& kind, const VectorView& gradient) {
+template <int Dim>
+void pressureGradientDifference(const CellList<Dim>& neighbors, const LatticeConstants& kernel,
+                                const ScalarView& pressure, const IntView& kind, const VectorView<Dim>& gradient) {
   sumPairTerms(
       "trimps::PressureGradientDifference", neighbors, kernel, kind, gradient,
       KOKKOS_LAMBDA(int i, int j) { return pressure(j) - pressure(i); });
 }
 
-void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
+template <int Dim>
+void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList<Dim>& neighbors,
                       const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
                       const IntView& kind, const ScalarView& work, const ScalarView& minimum,
-                      const VectorView& gradient, const Halo* halo, const SymmetricTensorView& correction) {
+                      const VectorView<Dim>& gradient, const Halo* halo, const SymmetricTensorView<Dim>& correction) {
   Kokkos::parallel_for(
       "trimps::PressureForGradient", RangePolicy(0, pressure.extent(0)),
       KOKKOS_LAMBDA(const int i) { work(i) = (clampNegative && pressure(i) < 0.0) ? 0.0 : pressure(i); });
@@ -109,5 +112,39 @@ void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellLi
   }
   if (correction.extent(0) > 0) applyCorrectiveMatrix(correction, gradient);
 }
+
+// Both dimensions.
+template void pressureMinimum(const CellList<2>& neighbors, double radius, const ScalarView& pressure,
+                              const IntView& kind, const ScalarView& minimum);
+template void pressureGradientMPS(const CellList<2>& neighbors, const LatticeConstants& kernel,
+                                  const ScalarView& pressure, const ScalarView& minimum, const IntView& kind,
+                                  const VectorView<2>& gradient);
+template void pressureGradientCMPS(const CellList<2>& neighbors, const LatticeConstants& kernel,
+                                   const ScalarView& pressure, const ScalarView& minimum, const IntView& kind,
+                                   const VectorView<2>& gradient);
+template void pressureGradientDifference(const CellList<2>& neighbors, const LatticeConstants& kernel,
+                                         const ScalarView& pressure, const IntView& kind,
+                                         const VectorView<2>& gradient);
+template void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList<2>& neighbors,
+                               const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
+                               const IntView& kind, const ScalarView& work, const ScalarView& minimum,
+                               const VectorView<2>& gradient, const Halo* halo,
+                               const SymmetricTensorView<2>& correction);
+template void pressureMinimum(const CellList<3>& neighbors, double radius, const ScalarView& pressure,
+                              const IntView& kind, const ScalarView& minimum);
+template void pressureGradientMPS(const CellList<3>& neighbors, const LatticeConstants& kernel,
+                                  const ScalarView& pressure, const ScalarView& minimum, const IntView& kind,
+                                  const VectorView<3>& gradient);
+template void pressureGradientCMPS(const CellList<3>& neighbors, const LatticeConstants& kernel,
+                                   const ScalarView& pressure, const ScalarView& minimum, const IntView& kind,
+                                   const VectorView<3>& gradient);
+template void pressureGradientDifference(const CellList<3>& neighbors, const LatticeConstants& kernel,
+                                         const ScalarView& pressure, const IntView& kind,
+                                         const VectorView<3>& gradient);
+template void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList<3>& neighbors,
+                               const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
+                               const IntView& kind, const ScalarView& work, const ScalarView& minimum,
+                               const VectorView<3>& gradient, const Halo* halo,
+                               const SymmetricTensorView<3>& correction);
 
 }  // namespace trimps

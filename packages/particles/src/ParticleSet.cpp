@@ -3,7 +3,8 @@
 
 namespace trimps {
 
-ParticleSet::ParticleSet(int n)
+template <int Dim>
+ParticleSet<Dim>::ParticleSet(int n)
     : position("trimps::position", n),
       velocity("trimps::velocity", n),
       pressure("trimps::pressure", n),
@@ -13,7 +14,8 @@ ParticleSet::ParticleSet(int n)
       globalId("trimps::globalId", n),
       numOwned(n) {}
 
-HostParticles::HostParticles(int n)
+template <int Dim>
+HostParticles<Dim>::HostParticles(int n)
     : position("trimps::host::position", n),
       velocity("trimps::host::velocity", n),
       pressure("trimps::host::pressure", n),
@@ -22,8 +24,9 @@ HostParticles::HostParticles(int n)
       freeSurface("trimps::host::freeSurface", n),
       globalId("trimps::host::globalId", n) {}
 
-HostParticles copyToHost(const ParticleSet& p) {
-  HostParticles h;
+template <int Dim>
+HostParticles<Dim> copyToHost(const ParticleSet<Dim>& p) {
+  HostParticles<Dim> h;
   h.position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.position);
   h.velocity = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.velocity);
   h.pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.pressure);
@@ -34,7 +37,8 @@ HostParticles copyToHost(const ParticleSet& p) {
   return h;
 }
 
-KindCounts countKinds(const ParticleSet& p) {
+template <int Dim>
+KindCounts countKinds(const ParticleSet<Dim>& p) {
   KindCounts c;
   const auto kind = p.kind;
   Kokkos::parallel_reduce(
@@ -47,6 +51,15 @@ KindCounts countKinds(const ParticleSet& p) {
       c.fluid, c.wall, c.dummy);
   return c;
 }
+
+template struct ParticleSet<2>;
+template struct ParticleSet<3>;
+template struct HostParticles<2>;
+template struct HostParticles<3>;
+template HostParticles<2> copyToHost(const ParticleSet<2>&);
+template HostParticles<3> copyToHost(const ParticleSet<3>&);
+template KindCounts countKinds(const ParticleSet<2>&);
+template KindCounts countKinds(const ParticleSet<3>&);
 
 const char* kindName(int kind) {
   switch (kind) {

@@ -13,6 +13,7 @@
 #include "trimps/case/SensorLayout.hpp"
 #include "trimps/case/Wavemaker.hpp"
 #include "trimps/distribution/DistributedParticles.hpp"
+#include "trimps/geometry/BoxGeometry.hpp"
 #include "trimps/geometry/Geometry.hpp"
 #include "trimps/operator/MpsParameters.hpp"
 #include "trimps/particles/ParticleSet.hpp"
@@ -78,8 +79,11 @@ struct CaseDescription {
   SolverSettings solver;
   DistributionOptions distribution;
   OutputSettings output;
-  CaseGeometry geometry;
-  std::vector<SeedParticle> particles;  //!< the initial particles, global id = index
+  int dimension = 2;                        //!< trimps/dimension: 2 or 3 (z vertical)
+  CaseGeometry geometry;                    //!< 2D: the tank, walls, obstacles and fluid regions
+  BoxGeometry3D boxGeometry;                //!< 3D: the box tank, box obstacles and fluid boxes
+  std::vector<SeedParticle> particles;      //!< 2D: the initial particles, global id = index
+  std::vector<SeedParticle3D> particles3D;  //!< 3D: the initial particles, global id = index
   std::vector<Probe> probes;
   SensorLayout sensors;
   WavemakerSettings wavemaker;
@@ -109,6 +113,6 @@ Method methodOfCase(const Teuchos::ParameterList& validatedCase);
 CaseGeometry readCaseGeometry(const Teuchos::ParameterList& validatedCase);
 
 //! The initial particles of a validated case (Geometry.hpp: lattice, layers, global-id order).
-ParticleSet buildInitialParticles(const Teuchos::ParameterList& validatedCase);
+ParticleSet<2> buildInitialParticles(const Teuchos::ParameterList& validatedCase);
 
 }  // namespace trimps

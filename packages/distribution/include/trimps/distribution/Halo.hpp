@@ -39,9 +39,11 @@ class Halo {
   //! Collective: ghosts get their owners' values (owned entries are left as they are).
   void refresh(const ScalarView& field) const;
   void refresh(const IntView& field) const;
-  void refresh(const VectorView& field) const;
+  template <int Dim>
+  void refresh(const VectorView<Dim>& field) const;
   //! Two vector fields in one message (position and velocity after a move).
-  void refresh(const VectorView& first, const VectorView& second) const;
+  template <int Dim>
+  void refresh(const VectorView<Dim>& first, const VectorView<Dim>& second) const;
 
   Teuchos::RCP<const Comm> comm() const { return comm_; }
   Teuchos::RCP<const Map> ownedMap() const { return ownedMap_; }

@@ -46,6 +46,7 @@ struct RunState {
   SnapshotSeries snapshots;
   std::map<std::string, std::uint64_t> csvBytes;  //!< file name in the run directory -> its length
   int ranks = 0;
+  int dimension = 2;                         //!< of the run (and of its boxes)
   std::vector<Box> boxes;                    //!< the decomposition, box r rank r's
   std::vector<CommunicationVolume> volumes;  //!< per rank
   std::string caseSource;                    //!< the case file's path as given
@@ -54,12 +55,13 @@ struct RunState {
 };
 
 //! A checkpoint read back.
+template <int Dim>
 struct Checkpoint {
   std::string path;
   RunState state;
-  std::string caseText;     //!< the case file's text
-  HostParticles particles;  //!< every particle, by global id
-  std::vector<int> owner;   //!< the rank owning each of them
+  std::string caseText;          //!< the case file's text
+  HostParticles<Dim> particles;  //!< every particle, by global id
+  std::vector<int> owner;        //!< the rank owning each of them
 };
 
 //! The directory of a run's checkpoints.
@@ -70,11 +72,14 @@ std::string checkpointDirectory(const std::string& runDirectory);
 //! checkpoints. state is taken from rank 0 (except the boxes and volumes, gathered here). Returns
 //! the checkpoint's path. Throws std::runtime_error on every rank when it cannot be written;
 //! the checkpoints already there are kept then.
-std::string writeCheckpoint(const std::string& runDirectory, const DistributedParticles& particles, RunState state,
+template <int Dim>
+std::string writeCheckpoint(const std::string& runDirectory, const DistributedParticles<Dim>& particles, RunState state,
                             const std::string& caseText, const Teuchos::RCP<const Comm>& comm);
 
 //! The newest complete checkpoint of the run in runDirectory (read on the calling rank alone).
-//! Throws std::runtime_error naming the directory when there is none or it cannot be read.
-Checkpoint readNewestCheckpoint(const std::string& runDirectory);
+//! Throws std::runtime_error naming the directory when there is none or it cannot be read (a
+//! checkpoint of the other dimension among them).
+template <int Dim>
+Checkpoint<Dim> readNewestCheckpoint(const std::string& runDirectory);
 
 }  // namespace trimps

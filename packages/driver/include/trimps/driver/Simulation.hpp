@@ -40,7 +40,7 @@ struct SimulationOptions {
   //! Continue the run of this checkpoint (readNewestCheckpoint of the output directory) instead of
   //! starting at t = 0: its particles, time, totals and output schedule replace the case's initial
   //! ones; the CSV files, snapshots and index in the output directory continue where it was written.
-  std::shared_ptr<const Checkpoint> restart;
+  std::shared_ptr<const Checkpoint<2>> restart;
 };
 
 //! Whether e reports a failed allocation: std::bad_alloc, Kokkos' allocation failure (a
@@ -89,8 +89,8 @@ class Simulation {
 
   double time() const { return time_; }
   //! This rank's particles: owned ones (sorted by global id) first, then ghosts.
-  const ParticleSet& particles() const { return distributed_->particles(); }
-  const DistributedParticles& distributedParticles() const { return *distributed_; }
+  const ParticleSet<2>& particles() const { return distributed_->particles(); }
+  const DistributedParticles<2>& distributedParticles() const { return *distributed_; }
   //! Collective: the probes' current pressures, in probe order.
   std::vector<double> probePressures() const;
   //! The case's sensors; sensorValues() (collective) evaluates them now, in columnNames() order.
@@ -122,11 +122,11 @@ class Simulation {
   Teuchos::RCP<const Comm> comm_;
   SimulationOptions options_;
   CaseDescription case_;
-  std::unique_ptr<DistributedParticles> distributed_;
+  std::unique_ptr<DistributedParticles<2>> distributed_;
   KindCounts counts_;
   Sensors sensors_;
   std::unique_ptr<PressureSolver> solver_;
-  std::unique_ptr<TimeStepper> stepper_;
+  std::unique_ptr<TimeStepper<2>> stepper_;
   std::string outputDirectory_;
   double time_ = 0.0;  //!< the simulated time: its one owner (the stepper is told it each step)
   RunStatistics statistics_;

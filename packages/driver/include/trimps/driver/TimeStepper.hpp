@@ -33,8 +33,8 @@ struct StepReport {
   int shiftedParticles = 0;
   double largestShift = 0.0;  //!< [m]
   int freeSurfaceParticles = 0;
-  double kineticEnergy = 0.0;    //!< of the fluid at the end of the step, per unit width [J/m]
-  double potentialEnergy = 0.0;  //!< of the fluid, -sum m g . r per unit width [J/m]
+  double kineticEnergy = 0.0;    //!< of the fluid at the end of the step, per unit width in 2D [J/m], in 3D [J]
+  double potentialEnergy = 0.0;  //!< of the fluid, -sum m g . r (per unit width in 2D)
   RedistributionReport distribution;
   double largestDisplacement = 0.0;  //!< [m], over all particles
   AssemblyReport assembly;
@@ -43,8 +43,7 @@ struct StepReport {
 
 //! Body forces and solver options of the step.
 struct StepOptions {
-  double gravityX = 0.0;
-  double gravityY = -9.81;
+  double gravity = -9.81;  //!< [m/s^2], along the vertical axis (y in 2D, z in 3D)
   double kinematicViscosity = 1.0e-6;
   bool warmStart = true;
 };
@@ -55,10 +54,12 @@ struct PrescribedBody {
   std::function<PaddleState(double)> motion;  //!< displacement from the rest position and velocity at t
 };
 
+//! Compiled for Dim = 2 and 3.
+template <int Dim>
 class TimeStepper {
  public:
   //! Keeps references to particles and solver, which must outlive the stepper.
-  TimeStepper(DistributedParticles& particles, const MpsParameters& parameters, const Method& method,
+  TimeStepper(DistributedParticles<Dim>& particles, const MpsParameters& parameters, const Method& method,
               const StepOptions& options, PressureSolver& solver);
 
   //! Collective. Advances the particles from `time` to `time + dt` (the caller owns the time), in
@@ -93,6 +94,8 @@ class TimeStepper {
   PhaseTimes& phaseTimes() { return times_; }
 
  private:
+  //! The gravity vector: options' gravity on the vertical axis.
+  SpaceVector<Dim> gravity() const;
   //! Reallocates the per-particle scratch views when the local particle count changed.
   void resizeScratch(int n);
   //! The phases of advance(), in order.
@@ -114,21 +117,21 @@ class TimeStepper {
   //! Moves the owned particles of the prescribed body from time to time + dt (a kernel).
   void movePrescribedBody(double time, double dt);
 
-  DistributedParticles& distributed_;
-  ParticleSet& particles_;
+  DistributedParticles<Dim>& distributed_;
+  ParticleSet<Dim>& particles_;
   MpsParameters parameters_;
   Method method_;
   StepOptions options_;
   PressureSolver& solver_;
-  CellList neighbors_;
+  CellList<Dim> neighbors_;
   PoissonSystem poisson_;
-  VectorView viscousAcceleration_, velocityChange_, pressureGradient_;
+  VectorView<Dim> viscousAcceleration_, velocityChange_, pressureGradient_;
   ScalarView source_, work_, pressureMinimum_;
-  VectorView startPosition_;
+  VectorView<Dim> startPosition_;
   ScalarView startNumberDensity_, startRate_;  // ECS: n^k and (Dn/Dt)^k
-  VectorView asymmetry_;                       // asymmetry surface detection: the auxiliary vector
-  SymmetricTensorView correction_;             // GC: the corrective matrix
-  VectorView displacement_;                    // DS and shifting: this step's moves
+  VectorView<Dim> asymmetry_;                  // asymmetry surface detection: the auxiliary vector
+  SymmetricTensorView<Dim> correction_;        // GC: the corrective matrix
+  VectorView<Dim> displacement_;               // DS and shifting: this step's moves
   PhaseTimes times_;
   GlobalIdView bodyIds_;                       // the prescribed body's sorted global ids
   std::function<PaddleState(double)> motion_;  // and its motion

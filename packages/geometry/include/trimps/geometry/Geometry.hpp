@@ -119,6 +119,6 @@ std::vector<GeometryFace> geometryFaces(const CaseGeometry& geometry);
 double polygonSignedArea(const std::vector<Vec2>& polygon);
 
 //! A ParticleSet holding the seeds, global id = index, at rest.
-ParticleSet makeParticleSet(const std::vector<SeedParticle>& seeds);
+ParticleSet<2> makeParticleSet(const std::vector<SeedParticle>& seeds);
 
 }  // namespace trimps

@@ -25,7 +25,7 @@ struct ParticleFileExtras {
 };
 
 //! Collective: writes path (created or truncated) holding, one row per particle in increasing global
-//! id, /coordinates (N x 2 double), /velocity (N x 2 double), /pressure and /number_density
+//! id, /coordinates (N x Dim double), /velocity (N x Dim double), /pressure and /number_density
 //! (N double), /kind and /free_surface (N int32), /id (N int64), /connectivity (N int32, 0..N-1:
 //! one vertex cell per particle for an XDMF topology), the file attribute "time", and the extras.
 //! Nothing records when the file was written or how many ranks wrote it.
@@ -37,12 +37,14 @@ struct ParticleFileExtras {
 //! the blocks are not ordered by global id across ranks, or if the file would have more rows than
 //! its int32 connectivity can number (nothing is written then); std::runtime_error naming the
 //! file, the failing call and (on more than one rank) the lowest rank it failed on.
-long long writeParticleFile(const std::string& path, const HostParticles& block, double time,
+template <int Dim>
+long long writeParticleFile(const std::string& path, const HostParticles<Dim>& block, double time,
                             const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const ParticleFileExtras& extras = {});
 
 //! A particle file read back whole.
+template <int Dim>
 struct ParticleFileContents {
-  HostParticles particles;  //!< every row, in increasing global id
+  HostParticles<Dim> particles;  //!< every row, in increasing global id
   double time = 0.0;
   std::vector<int> owner;                    //!< empty when the file has no /owner
   std::map<std::string, std::string> texts;  //!< the byte-string datasets asked for and present
@@ -50,7 +52,9 @@ struct ParticleFileContents {
 
 //! Reads the file written by writeParticleFile, independently on each calling rank (no collective
 //! call). textNames: the byte-string datasets to read (absent ones are skipped). Throws
-//! std::runtime_error naming the file and the dataset on any failure or inconsistent sizes.
-ParticleFileContents readParticleFile(const std::string& path, const std::vector<std::string>& textNames = {});
+//! std::runtime_error naming the file and the dataset on any failure or inconsistent sizes (a file
+//! of the other dimension among them).
+template <int Dim>
+ParticleFileContents<Dim> readParticleFile(const std::string& path, const std::vector<std::string>& textNames = {});
 
 }  // namespace trimps

@@ -12,7 +12,7 @@
 
 namespace trimps {
 
-//! A point marked on the preview (a probe, a pressure sensor) [m].
+//! A point marked on the preview (a probe, a pressure sensor) [m]: its x and vertical coordinate.
 struct PreviewMarker {
   double x, y;
 };
@@ -30,7 +30,9 @@ struct PreviewMarker {
 //! Returns nothing; throws std::runtime_error on every rank (the message of rank 0's failure,
 //! prefixed "rank 0: " on more than one rank) if rank 0 cannot write the file. Every rank must
 //! pass the same path and spacing. The directory of path must exist.
-void writePreviewImage(const std::string& path, const ParticleSet& particles, double spacing,
+//! A 3D set is drawn projected on the x-z plane (seen from the side, along y).
+template <int Dim>
+void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particles, double spacing,
                        const std::vector<PreviewMarker>& markers, const Teuchos::Comm<int>& comm);
 
 }  // namespace trimps

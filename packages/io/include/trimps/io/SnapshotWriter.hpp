@@ -69,7 +69,9 @@ class SnapshotWriter {
   //! rows than its int32 connectivity can number; std::runtime_error naming the file, the failing
   //! call and (on more than one rank) the lowest rank it failed on. Nothing is written after an
   //! invalid_argument.
-  void write(const HostParticles& block, double time);
+  //! A 2D block makes an XY geometry in the index, a 3D one XYZ.
+  template <int Dim>
+  void write(const HostParticles<Dim>& block, double time);
 
   //! Number of snapshots written by this writer (the same on every rank).
   int snapshotCount() const;

@@ -13,6 +13,6 @@ namespace trimps {
 //! Collective: the probes' pressures, in probe order, wherever their particles live. particles: the
 //! owned particles sorted by global id first (DistributedParticles keeps them so). Throws
 //! std::runtime_error on every rank if a probe's particle is owned by no rank or by several.
-std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet& particles, const Comm& comm);
+std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet<2>& particles, const Comm& comm);
 
 }  // namespace trimps

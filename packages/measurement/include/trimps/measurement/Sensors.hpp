@@ -24,7 +24,7 @@ class Sensors {
   const std::vector<std::string>& columnNames() const { return layout_.columns; }
 
   //! Collective: every sensor's value, from the owned particles of each rank (sorted by global id).
-  std::vector<double> evaluate(const ParticleSet& particles, const Comm& comm) const;
+  std::vector<double> evaluate(const ParticleSet<2>& particles, const Comm& comm) const;
 
   const std::vector<PressureSensor>& pressureSensors() const { return layout_.pressure; }
   const std::vector<ForceSensor>& forceSensors() const { return layout_.force; }

@@ -13,8 +13,9 @@ namespace trimps {
 //! (du_i = (1+e) v_n e_ij). All changes are computed from the velocities before the model (Jacobi
 //! style), so the result does not depend on particle order, then r_i += dt du_i.
 //! Returns the number of colliding (i, j) pairs seen from fluid particles.
-int applyCollisions(const CellList& neighbors, double collisionRadius, double restitution, double dt,
-                    const IntView& kind, const VectorView& velocity, const VectorView& position,
-                    const VectorView& velocityChange);
+template <int Dim>
+int applyCollisions(const CellList<Dim>& neighbors, double collisionRadius, double restitution, double dt,
+                    const IntView& kind, const VectorView<Dim>& velocity, const VectorView<Dim>& position,
+                    const VectorView<Dim>& velocityChange);
 
 }  // namespace trimps

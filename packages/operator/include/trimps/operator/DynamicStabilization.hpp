@@ -19,7 +19,9 @@ namespace trimps {
 //! velocity changes by its move / dt. velocityChange and displacement receive the per-particle
 //! changes (query particles); the positions and velocities of the owned fluid particles are
 //! updated. Returns the number of pairs seen from this rank's query particles.
-int applyDynamicStabilization(const CellList& neighbors, double distance, double dt, const IntView& kind,
-                              const VectorView& velocity, const VectorView& position, const VectorView& displacement);
+template <int Dim>
+int applyDynamicStabilization(const CellList<Dim>& neighbors, double distance, double dt, const IntView& kind,
+                              const VectorView<Dim>& velocity, const VectorView<Dim>& position,
+                              const VectorView<Dim>& displacement);
 
 }  // namespace trimps

@@ -8,14 +8,17 @@
 namespace trimps {
 
 //! u* = u + dt (a_visc + g), r* = r + dt u* for fluid particles (step 1).
-void predictVelocityAndPosition(double dt, const VectorView& viscousAcceleration, double gravityX, double gravityY,
-                                const IntView& kind, const VectorView& velocity, const VectorView& position);
+template <int Dim>
+void predictVelocityAndPosition(double dt, const VectorView<Dim>& viscousAcceleration, const SpaceVector<Dim>& gravity,
+                                const IntView& kind, const VectorView<Dim>& velocity, const VectorView<Dim>& position);
 
 //! u' = -(dt/rho) <grad p>; u = u* + u'; r = r* + dt u' for fluid particles (step 6).
-void correctVelocityAndPosition(double dt, double density, const VectorView& pressureGradient, const IntView& kind,
-                                const VectorView& velocity, const VectorView& position);
+template <int Dim>
+void correctVelocityAndPosition(double dt, double density, const VectorView<Dim>& pressureGradient, const IntView& kind,
+                                const VectorView<Dim>& velocity, const VectorView<Dim>& position);
 
 //! Largest particle speed over fluid particles, for the Courant condition and the progress line.
-double maximumFluidSpeed(const VectorView& velocity, const IntView& kind);
+template <int Dim>
+double maximumFluidSpeed(const VectorView<Dim>& velocity, const IntView& kind);
 
 }  // namespace trimps

@@ -18,11 +18,13 @@ namespace trimps {
 //! bound, so where det M_i < determinantFloor * det(I / d) the matrix falls back to the lattice's
 //! C = d I, the uncorrected gradient. Dummy and non-pressure particles get d I. Returns how many
 //! pressure-carrying query particles fell back.
-int correctiveMatrix(const CellList& neighbors, const LatticeConstants& kernel, double determinantFloor,
-                     const IntView& kind, const SymmetricTensorView& correction);
+template <int Dim>
+int correctiveMatrix(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double determinantFloor,
+                     const IntView& kind, const SymmetricTensorView<Dim>& correction);
 
 //! gradient_i <- (C_i / d) gradient_i for the first correction.extent(0) particles: turns a
 //! gradient written with the lattice factor d / n0 into the corrected (1 / n0) C_i sum_j ...
-void applyCorrectiveMatrix(const SymmetricTensorView& correction, const VectorView& gradient);
+template <int Dim>
+void applyCorrectiveMatrix(const SymmetricTensorView<Dim>& correction, const VectorView<Dim>& gradient);
 
 }  // namespace trimps

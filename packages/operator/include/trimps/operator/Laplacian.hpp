@@ -9,12 +9,14 @@
 namespace trimps {
 
 //! Laplacian of a scalar field over all neighbours.
-void laplacianOfScalar(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& field,
+template <int Dim>
+void laplacianOfScalar(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const ScalarView& field,
                        const ScalarView& laplacian);
 
 //! nu <lap u>_i for fluid particles (zero elsewhere). Wall and dummy particles take part with
 //! their own velocity (zero for fixed walls), which is the no-slip condition of standard MPS.
-void viscousAcceleration(const CellList& neighbors, const LatticeConstants& kernel, double kinematicViscosity,
-                         const VectorView& velocity, const IntView& kind, const VectorView& acceleration);
+template <int Dim>
+void viscousAcceleration(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double kinematicViscosity,
+                         const VectorView<Dim>& velocity, const IntView& kind, const VectorView<Dim>& acceleration);
 
 }  // namespace trimps

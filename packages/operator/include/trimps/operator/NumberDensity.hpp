@@ -8,7 +8,8 @@
 namespace trimps {
 
 //! n_i = sum_{j != i} w(r_ij) over every particle (fluid, wall and dummy), eq. (13).
-void computeNumberDensity(const CellList& neighbors, double radius, const ScalarView& numberDensity);
+template <int Dim>
+void computeNumberDensity(const CellList<Dim>& neighbors, double radius, const ScalarView& numberDensity);
 
 //! freeSurface_i = 1 for fluid and wall particles with n*_i < beta n0 (step 3 of the step); they
 //! get the Dirichlet condition p = 0. Dummy particles are never flagged (they have no unknown).
@@ -29,14 +30,16 @@ constexpr int surfaceInterior = 0, surfaceDirichlet = 1, surfaceSpacePotential =
 //! (auxiliaryVector, below) reaches asymmetryThreshold x F_flat as surfaceSpacePotential; a particle
 //! without a one-sided neighbourhood (a lone drop, the middle of a thin jet) has no empty side to
 //! speak of and keeps p = 0. Returns the number marked.
-int markSpacePotential(const VectorView& asymmetry, const LatticeConstants& kernel, double asymmetryThreshold,
+template <int Dim>
+int markSpacePotential(const VectorView<Dim>& asymmetry, const LatticeConstants& kernel, double asymmetryThreshold,
                        const IntView& freeSurface);
 
 //! The auxiliary vector F_i = (1/n0) sum_j w(r_ij) r_ij / r_ij over every neighbour (all kinds, as
 //! in n) within the kernel's radius: zero inside a full neighbourhood, pointing into the fluid where
 //! the neighbourhood is one-sided (the free-surface test of Khayyer, Gotoh & Shao 2009; its
 //! opposite is the outward normal the shifting uses).
-void auxiliaryVector(const CellList& neighbors, const LatticeConstants& kernel, const VectorView& asymmetry);
+template <int Dim>
+void auxiliaryVector(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const VectorView<Dim>& asymmetry);
 
 //! The surface test that does not flag interior rows: a fluid or wall particle is on the surface
 //! when n*_i < beta n0 and either |F_i| >= asymmetryThreshold x F_flat (F_flat: |F| on the top row
@@ -44,7 +47,8 @@ void auxiliaryVector(const CellList& neighbors, const LatticeConstants& kernel, 
 //! or splash too thin to be one-sided). With r_e = 3.1 l0 the number density alone flags the top two
 //! rows of still water (0.64 n0 and 0.92 n0); |F| is 1.00 and 0.25 of F_flat there, so a threshold
 //! of 0.5 flags the top row only. Returns the number of flagged particles.
-int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView& asymmetry, const IntView& kind,
+template <int Dim>
+int detectFreeSurfaceByAsymmetry(const ScalarView& numberDensity, const VectorView<Dim>& asymmetry, const IntView& kind,
                                  const LatticeConstants& kernel, double threshold, double asymmetryThreshold,
                                  double thinFilmThreshold, const IntView& freeSurface);
 

@@ -34,9 +34,10 @@ struct ShiftReport {
 //! along one line). Positions and velocities of the owned fluid particles are updated; shift
 //! receives the moves.
 //! The velocity update does not conserve momentum exactly: its error is second order in the shift.
-ShiftReport shiftParticles(const CellList& neighbors, const LatticeConstants& kernel, double spacing,
+template <int Dim>
+ShiftReport shiftParticles(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double spacing,
                            double coefficient, double limit, double dt, const IntView& kind, const IntView& freeSurface,
-                           const VectorView& velocity, const VectorView& position, const VectorView& shift,
-                           const VectorView& velocityChange);
+                           const VectorView<Dim>& velocity, const VectorView<Dim>& position,
+                           const VectorView<Dim>& shift, const VectorView<Dim>& velocityChange);
 
 }  // namespace trimps

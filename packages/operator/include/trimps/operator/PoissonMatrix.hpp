@@ -63,7 +63,9 @@ class PoissonSystem {
   //! side (markSpacePotential, NumberDensity.hpp): c |sum_j K_ij r_ij| / (l0 / 2) on the diagonal, the
   //! virtual particles there carrying the pressure that falls linearly to 0 at the free surface half
   //! a spacing out. Such a row grounds its cluster as a Dirichlet neighbour would.
-  AssemblyReport assemble(const CellList& neighbors, const ParticleSet& particles, const Halo& halo,
+  //! Compiled for Dim = 2 and 3; the coordinates have Dim columns.
+  template <int Dim>
+  AssemblyReport assemble(const CellList<Dim>& neighbors, const ParticleSet<Dim>& particles, const Halo& halo,
                           const ScalarView& source, const MpsParameters& parameters, double dt,
                           const PoissonScheme& scheme = PoissonScheme());
 
@@ -88,9 +90,12 @@ class PoissonSystem {
   const IntView& unknownOfParticle() const { return unknownOfParticle_; }
 
  private:
-  void updateParticlesWithoutUnknown(const ParticleSet& particles);
-  void numberUnknowns(const ParticleSet& particles, const Halo& halo);
-  void markIsolatedClusters(const CellList& neighbors, const ParticleSet& particles, double radius,
+  template <int Dim>
+  void updateParticlesWithoutUnknown(const ParticleSet<Dim>& particles);
+  template <int Dim>
+  void numberUnknowns(const ParticleSet<Dim>& particles, const Halo& halo);
+  template <int Dim>
+  void markIsolatedClusters(const CellList<Dim>& neighbors, const ParticleSet<Dim>& particles, double radius,
                             AssemblyReport& report);
 
   Teuchos::RCP<const Comm> comm_;

@@ -19,13 +19,15 @@ void sourceMPS(const ScalarView& numberDensity, const LatticeConstants& kernel, 
 //! Approaching particles (r_ij . u_ij < 0) give s < 0: a pressure maximum, as it must be. The CMPS-HS paper
 //! prints a leading minus, which with its own definitions would pull a compressed column together.
 //! Sums over every neighbour inside the number-density radius (n counts all kinds).
-void sourceHigherOrder(const CellList& neighbors, const LatticeConstants& kernel, double density, double dt,
-                       const VectorView& velocity, const IntView& kind, const ScalarView& source);
+template <int Dim>
+void sourceHigherOrder(const CellList<Dim>& neighbors, const LatticeConstants& kernel, double density, double dt,
+                       const VectorView<Dim>& velocity, const IntView& kind, const ScalarView& source);
 
 //! The rate of change of the number density from the velocities, eq. (16) summed:
 //! (Dn/Dt)_i = -sum_{j != i} (r_e / r^3) (r_ij . u_ij) over every neighbour inside the number-density
 //! radius; positive while the neighbourhood compresses. Zero for dummy particles.
-void numberDensityRate(const CellList& neighbors, const LatticeConstants& kernel, const VectorView& velocity,
+template <int Dim>
+void numberDensityRate(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const VectorView<Dim>& velocity,
                        const IntView& kind, const ScalarView& rate);
 
 //! The error-compensating source ECS of Khayyer & Gotoh (2011, J. Comput. Phys. 230, 3093-3118),
@@ -48,8 +50,9 @@ void addErrorCompensation(const LatticeConstants& kernel, double density, double
 //! the HS source kept there, the standing wave lost 6.5 % of its amplitude per period against 3.3 %.)
 //! With wallDivergenceOnly, wall particles get the HS source alone, whatever the model (Method::
 //! wallDivergenceSource says why); addErrorCompensation's skipWalls is its ECS half.
-void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList& neighbors,
-                   const ScalarView& numberDensity, const VectorView& velocity, const IntView& kind,
+template <int Dim>
+void poissonSource(SourceModel model, const MpsParameters& parameters, double dt, const CellList<Dim>& neighbors,
+                   const ScalarView& numberDensity, const VectorView<Dim>& velocity, const IntView& kind,
                    const ScalarView& work, const ScalarView& source, const IntView& freeSurface = IntView(),
                    bool wallDivergenceOnly = false);
 

@@ -10,7 +10,8 @@
 namespace trimps {
 
 //! p_hat_i = min of p over i and its pressure-carrying neighbours within the radius (eq. 3).
-void pressureMinimum(const CellList& neighbors, double radius, const ScalarView& pressure, const IntView& kind,
+template <int Dim>
+void pressureMinimum(const CellList<Dim>& neighbors, double radius, const ScalarView& pressure, const IntView& kind,
                      const ScalarView& minimum);
 
 //! p_hat_i = min of p over every pressure-carrying particle, the same for all i.
@@ -18,19 +19,22 @@ void pressureGlobalMinimum(const ScalarView& pressure, const IntView& kind, cons
 
 //! Standard MPS: <grad p>_i = (d/n0) sum_j (p_j - p_hat_i) r_ij w / r^2 (eq. 2). Always repulsive,
 //! not antisymmetric. Written for fluid and wall particles (only fluid ones move); zero for dummies.
-void pressureGradientMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                         const ScalarView& minimum, const IntView& kind, const VectorView& gradient);
+template <int Dim>
+void pressureGradientMPS(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
+                         const ScalarView& minimum, const IntView& kind, const VectorView<Dim>& gradient);
 
 //! CMPS: <grad p>_i = (d/n0) sum_j [(p_i + p_j) - (p_hat_i + p_hat_j)] r_ij w / r^2 (eq. 9).
 //! The pair term is antisymmetric in (i, j), so the total pressure force vanishes. Written for
 //! fluid and wall particles (the wall values are the reaction on the boundary); zero for dummies.
-void pressureGradientCMPS(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                          const ScalarView& minimum, const IntView& kind, const VectorView& gradient);
+template <int Dim>
+void pressureGradientCMPS(const CellList<Dim>& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
+                          const ScalarView& minimum, const IntView& kind, const VectorView<Dim>& gradient);
 
 //! Difference form: <grad p>_i = (d/n0) sum_j (p_j - p_i) r_ij w / r^2. Exact for a linear field
 //! on a full lattice, and on any arrangement once corrected (GradientCorrection.hpp).
-void pressureGradientDifference(const CellList& neighbors, const LatticeConstants& kernel, const ScalarView& pressure,
-                                const IntView& kind, const VectorView& gradient);
+template <int Dim>
+void pressureGradientDifference(const CellList<Dim>& neighbors, const LatticeConstants& kernel,
+                                const ScalarView& pressure, const IntView& kind, const VectorView<Dim>& gradient);
 
 //! The gradient of the chosen model, from the solved pressure: clamps negative pressures to zero
 //! first when clamp is set (standard MPS practice; docs/methods.md step 5), then p_hat (the neighbourhood
@@ -41,10 +45,11 @@ void pressureGradientDifference(const CellList& neighbors, const LatticeConstant
 //! neighbour j, is refreshed on the ghosts; without one, every particle is taken to be local.
 //! With a non-empty correction (correctiveMatrix of the same neighbours), the gradient of the
 //! first correction.extent(0) particles is corrected (GC); the Difference form needs no p_hat.
-void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList& neighbors,
+template <int Dim>
+void pressureGradient(GradientModel model, CmpsMinimum cmpsMinimum, const CellList<Dim>& neighbors,
                       const LatticeConstants& kernel, bool clampNegative, const ScalarView& pressure,
                       const IntView& kind, const ScalarView& work, const ScalarView& minimum,
-                      const VectorView& gradient, const Halo* halo = nullptr,
-                      const SymmetricTensorView& correction = SymmetricTensorView());
+                      const VectorView<Dim>& gradient, const Halo* halo = nullptr,
+                      const SymmetricTensorView<Dim>& correction = SymmetricTensorView<Dim>());
 
 }  // namespace trimps

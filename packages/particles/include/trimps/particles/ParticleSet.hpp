@@ -11,10 +11,12 @@ namespace trimps {
 //! All particle fields, indexed by local particle index 0..size()-1: the particles this rank owns
 //! first (0..numOwned-1), then ghost copies of other ranks' particles (numOwned..size()-1), whose
 //! fields are refreshed by the distribution layer's halo exchange. On one rank, or before the
-//! particles are distributed, every particle is owned.
+//! particles are distributed, every particle is owned. Dim: 2 or 3.
+template <int Dim>
 struct ParticleSet {
-  VectorView position;       //!< r [m]
-  VectorView velocity;       //!< u [m/s]
+  static constexpr int dimension = Dim;
+  VectorView<Dim> position;  //!< r [m]
+  VectorView<Dim> velocity;  //!< u [m/s]
   ScalarView pressure;       //!< p [Pa]
   ScalarView numberDensity;  //!< n (number density radius), dimensionless
   IntView kind;              //!< ParticleKind code
@@ -31,9 +33,11 @@ struct ParticleSet {
 };
 
 //! Host mirror of a particle set, for set-up, probes and output.
+template <int Dim>
 struct HostParticles {
-  VectorView::HostMirror position;
-  VectorView::HostMirror velocity;
+  static constexpr int dimension = Dim;
+  typename VectorView<Dim>::HostMirror position;
+  typename VectorView<Dim>::HostMirror velocity;
   ScalarView::HostMirror pressure;
   ScalarView::HostMirror numberDensity;
   IntView::HostMirror kind;
@@ -48,7 +52,8 @@ struct HostParticles {
 };
 
 //! Copies every field to the host.
-HostParticles copyToHost(const ParticleSet& particles);
+template <int Dim>
+HostParticles<Dim> copyToHost(const ParticleSet<Dim>& particles);
 
 //! Counts of each kind (index by kindCode).
 struct KindCounts {
@@ -56,7 +61,8 @@ struct KindCounts {
   long long total() const { return fluid + wall + dummy; }
 };
 //! Counts of the owned particles on this rank.
-KindCounts countKinds(const ParticleSet& particles);
+template <int Dim>
+KindCounts countKinds(const ParticleSet<Dim>& particles);
 
 const char* kindName(int kind);
 
