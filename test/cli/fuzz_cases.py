@@ -359,8 +359,9 @@ def classify(code, timed_out, stderr, case_path, output, workdir):
         return f"exit 2 with {errors} error lines"
     message = stderr.replace(case_path, "CASE")
     names_line = re.search(r"CASE:\d+", message) is not None
-    # A key path (particles/spacing), or the top-level key itself when the file has no (right) one.
-    names_key = re.search(r"[^\s/'\"(]+/[^\s/]|'trimps'|\(trimps:\)", message.replace("CASE", "")) is not None
+    # A key path (particles/spacing; a key's name may start with spaces: trimps/  column), or the
+    # top-level key itself when the file has no (right) one.
+    names_key = re.search(r"[^\s/'\"(]+/ *[^\s/]|'trimps'|\(trimps:\)", message.replace("CASE", "")) is not None
     if not (names_line or names_key):
         return "exit 2 naming no key or line"
     if os.path.exists(output):

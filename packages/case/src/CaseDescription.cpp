@@ -48,8 +48,10 @@ std::string approximate(double v) {
 }
 
 //! Refuses, before any lattice point is visited, a geometry whose particles or lattice would not fit
-//! within particles/maximum count.
-void checkParticleBudget(const Teuchos::ParameterList& c, const CaseGeometry& geometry, const std::string& source) {
+//! within particles/maximum count: estimate is the geometry's (estimateGeometry, estimateBoxGeometry),
+//! spacing its l0 and geometryPath its key path.
+void checkParticleBudget(const Teuchos::ParameterList& c, const GeometryEstimate& estimate, double spacing,
+                         const std::string& geometryPath, const std::string& source) {
   const std::string particlesPath = std::string(caseRootName) + "/particles";
   const int configured = c.sublist("particles").get<int>("maximum count");
   const double limit = configured > 0 ? configured : static_cast<double>(defaultMaximumParticleCount());
@@ -58,15 +60,14 @@ void checkParticleBudget(const Teuchos::ParameterList& c, const CaseGeometry& ge
       (configured > 0 ? std::string()
                       : " (this machine's default: its memory over " + approximate(memorySafetyFactor) + " x " +
                             std::to_string(static_cast<int>(bytesPerParticle)) + " bytes a particle)");
-  const GeometryEstimate estimate = estimateGeometry(geometry);
   if (!(estimate.particles <= limit)) {
     fail(source, particlesPath + "/spacing",
-         "at l0 = " + approximate(geometry.spacing) + " m the geometry needs about " + approximate(estimate.particles) +
+         "at l0 = " + approximate(spacing) + " m the geometry needs about " + approximate(estimate.particles) +
              " particles, more than " + limitText + ": coarsen the spacing, shrink the geometry or raise the limit");
   }
   if (!(estimate.latticePoints <= latticePointsPerParticle * limit)) {
-    fail(source, geometry.path,
-         "at l0 = " + approximate(geometry.spacing) +
+    fail(source, geometryPath,
+         "at l0 = " + approximate(spacing) +
              " m the lattice around the walls, obstacles and fluid spans "
              "about " +
              approximate(estimate.latticePoints) + " points, more than " + approximate(latticePointsPerParticle) +
@@ -202,10 +203,12 @@ MpsParameters operatorParameters(const Teuchos::ParameterList& c) {
   p.spacing = c.sublist("particles").get<double>("spacing");
   p.density = c.sublist("physics").get<double>("density");
   const auto& kernel = c.sublist("kernel");
+  // The square (2D) or cubic (3D) lattice's constants.
+  const int dimension = c.isType<int>("dimension") ? c.get<int>("dimension") : 2;
   p.numberDensityKernel =
-      computeLatticeConstants(2, p.spacing, kernel.get<double>("number density radius") * p.spacing);
-  p.gradientKernel = computeLatticeConstants(2, p.spacing, kernel.get<double>("gradient radius") * p.spacing);
-  p.laplacianKernel = computeLatticeConstants(2, p.spacing, kernel.get<double>("laplacian radius") * p.spacing);
+      computeLatticeConstants(dimension, p.spacing, kernel.get<double>("number density radius") * p.spacing);
+  p.gradientKernel = computeLatticeConstants(dimension, p.spacing, kernel.get<double>("gradient radius") * p.spacing);
+  p.laplacianKernel = computeLatticeConstants(dimension, p.spacing, kernel.get<double>("laplacian radius") * p.spacing);
   p.freeSurfaceThreshold = c.sublist("free surface").get<double>("threshold");
   const auto& pressure = c.sublist("pressure");
   p.clampNegativePressure = pressure.get<bool>("clamp negative");
@@ -338,6 +341,56 @@ CaseGeometry readCaseGeometry(const Teuchos::ParameterList& c) {
   return g;
 }
 
+BoxGeometry3D readCaseBoxGeometry(const Teuchos::ParameterList& c) {
+  BoxGeometry3D g;
+  g.path = std::string(caseRootName) + "/geometry";
+  g.spacing = c.sublist("particles").get<double>("spacing");
+  const auto& geometry = c.sublist("geometry");
+  const std::string root = std::string(caseRootName) + "/geometry/";
+  const auto& tank = sublistOrEmpty(geometry, "tank");
+  g.hasTank = tank.get<bool>("enabled");
+  if (g.hasTank) {
+    g.tank.name = "tank";
+    g.tank.path = root + "tank";
+    g.tank.min = {tank.get<double>("x min"), tank.get<double>("y min"), tank.get<double>("z min")};
+    g.tank.max = {tank.get<double>("x max"), tank.get<double>("y max"),
+                  tank.get<double>("z min") + tank.get<double>("height")};
+    g.tank.wallLayers = tank.get<int>("wall layers");
+    g.tank.dummyLayers = tank.get<int>("dummy layers");
+    g.origin = g.tank.min;
+  } else if (geometry.isParameter("lattice origin")) {
+    const auto& o = geometry.get<Teuchos::Array<double>>("lattice origin");
+    if (o.size() >= 3) g.origin = {o[0], o[1], o[2]};
+  }
+  const auto& obstacles = sublistOrEmpty(geometry, "obstacles");
+  for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
+    const auto& o = obstacles.sublist(obstacles.name(it));
+    BoxShape3D s;
+    s.name = obstacles.name(it);
+    s.path = root + "obstacles/" + s.name;
+    const auto& box = o.get<Teuchos::Array<double>>("box");
+    if (box.size() == 6) {
+      s.min = {box[0], box[1], box[2]};
+      s.max = {box[3], box[4], box[5]};
+    }
+    s.wallLayers = o.get<int>("wall layers");
+    s.dummyLayers = o.get<int>("dummy layers");
+    g.obstacles.push_back(s);
+  }
+  const auto& boxes = sublistOrEmpty(geometry, "fluid");
+  for (auto it = boxes.begin(); it != boxes.end(); ++it) {
+    const auto& b = boxes.sublist(boxes.name(it));
+    FluidBox3D f;
+    f.name = boxes.name(it);
+    f.path = root + "fluid/" + f.name;
+    f.min = {b.get<double>("x min"), b.get<double>("y min"), b.get<double>("z min")};
+    f.max = {b.get<double>("x max"), b.get<double>("y max"), b.get<double>("z max")};
+    f.level = infinity;
+    g.fluids.push_back(f);
+  }
+  return g;
+}
+
 ParticleSet<2> buildInitialParticles(const Teuchos::ParameterList& c) {
   return makeParticleSet(generateParticles(readCaseGeometry(c)));
 }
@@ -352,18 +405,37 @@ CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::
 
   d.time.fineWindow = readFineWindow(c, source);
 
-  // The geometry, read and checked once; its particles generated once.
-  checkPointLists(c, source);
-  d.geometry = readCaseGeometry(c);
-  try {
-    checkGeometryExtent(d.geometry);
-    checkParticleBudget(c, d.geometry, source);
-    d.particles = checkAndGenerate(d.geometry);
-  } catch (const GeometryError& e) {
-    throw CaseError(source + ": " + e.what());
+  // The geometry, read and checked once; its particles generated once (the schema refuses in 3D what
+  // is 2D only: walls, fluid polygons, sensors, gauges, the surge front, the wavemaker).
+  d.dimension = c.get<int>("dimension");
+  if (d.dimension == 3) {
+    d.boxGeometry = readCaseBoxGeometry(c);
+    try {
+      checkBoxGeometryExtent(d.boxGeometry);
+      checkParticleBudget(c, estimateBoxGeometry(d.boxGeometry), d.boxGeometry.spacing, d.boxGeometry.path, source);
+      d.particles3D = checkAndGenerateBoxes(d.boxGeometry);
+    } catch (const GeometryError& e) {
+      throw CaseError(source + ": " + e.what());
+    }
+    d.probes = chooseProbes3D(c, d.particles3D, source);
+    d.sensors.spacing = d.boxGeometry.spacing;
+    if (d.boxGeometry.hasTank) {
+      d.sensors.xMin = d.boxGeometry.tank.min.x;
+      d.sensors.xMax = d.boxGeometry.tank.max.x;
+    }
+  } else {
+    checkPointLists(c, source);
+    d.geometry = readCaseGeometry(c);
+    try {
+      checkGeometryExtent(d.geometry);
+      checkParticleBudget(c, estimateGeometry(d.geometry), d.geometry.spacing, d.geometry.path, source);
+      d.particles = checkAndGenerate(d.geometry);
+    } catch (const GeometryError& e) {
+      throw CaseError(source + ": " + e.what());
+    }
+    d.probes = chooseProbes(c, d.particles, source);
+    d.sensors = placeSensors(c, d.geometry, d.particles, source);
   }
-  d.probes = chooseProbes(c, d.particles, source);
-  d.sensors = placeSensors(c, d.geometry, d.particles, source);
 
   const auto& time = c.sublist("time");
   d.time.end = time.get<double>("end");
@@ -401,7 +473,7 @@ CaseDescription describeCase(const Teuchos::ParameterList& caseList, const std::
   d.output.checkpointInterval = output.get<double>("checkpoint interval");
   d.output.checkpointWallMinutes = output.get<double>("checkpoint wall minutes");
 
-  d.wavemaker = readWavemaker(c, d.particles, source);
+  if (d.dimension == 2) d.wavemaker = readWavemaker(c, d.particles, source);
   return d;
 }
 

@@ -36,7 +36,35 @@ struct KeySpec {
   std::vector<std::string> choices;
   //! Defaults that depend on the case's method: (method, default) pairs that replace defaultValue.
   std::vector<std::pair<std::string, std::string>> methodDefaults;
+  //! 0: a key of every case; 2 or 3: a key of cases of that dimension only, an error in the other
+  //! (and left out of its validated list).
+  int dimension = 0;
+  std::string default3D;           //!< the default in a 3D case, when it is not defaultValue
+  std::string otherDimensionHint;  //!< what to give instead, for the error in the other dimension
 };
+
+//! The key used in cases of one dimension only.
+KeySpec onlyIn(int dimension, KeySpec key, std::string hint = "") {
+  key.dimension = dimension;
+  key.otherDimensionHint = std::move(hint);
+  return key;
+}
+
+//! The key with another default in a 3D case.
+KeySpec in3D(KeySpec key, std::string value) {
+  key.default3D = std::move(value);
+  return key;
+}
+
+//! The default of the key in a case of the dimension.
+const std::string& defaultIn(const KeySpec& key, int dimension) {
+  return dimension == 3 && !key.default3D.empty() ? key.default3D : key.defaultValue;
+}
+
+//! Whether a case of the dimension (0: any) uses the key.
+bool usedIn(const KeySpec& key, int dimension) {
+  return key.dimension == 0 || dimension == 0 || key.dimension == dimension;
+}
 
 //! The key with another default under one method (the presets' numerical parameters).
 KeySpec underMethod(KeySpec key, std::string method, std::string value) {
@@ -54,7 +82,14 @@ struct SectionSpec {
   std::vector<KeySpec> keys;          // Fixed: its keys; Collection: the keys of every item
   std::vector<SectionSpec> sections;  // Fixed only
   int minimumItems = 0;               // Collection only
+  //! Not available in 3D yet: a 3D case may not give an entry (Collection) or enable it (Fixed).
+  bool only2D = false;
 };
+
+SectionSpec onlyIn2D(SectionSpec s) {
+  s.only2D = true;
+  return s;
+}
 
 KeySpec makeKey(std::string name, ValueType type, std::string def, std::string doc) {
   KeySpec k;
@@ -162,7 +197,9 @@ SectionSpec schemeSection() {
 std::vector<SectionSpec> operatorSections() {
   SectionSpec physics = section("physics", "Fluid properties and gravity.");
   physics.keys = {positive("density", "1000", "fluid density rho [kg/m^3]"),
-                  real("gravity", "-9.81", "gravitational acceleration along y [m/s^2] (negative: downwards)"),
+                  real("gravity", "-9.81",
+                       "gravitational acceleration along the vertical axis, y in 2D and z in 3D [m/s^2] (negative: "
+                       "downwards)"),
                   real("kinematic viscosity", "1.0e-6", "nu [m^2/s]; 0 switches viscosity off", 0.0)};
 
   SectionSpec particles = section("particles", "The particle lattice.", true);
@@ -264,21 +301,30 @@ SectionSpec geometrySection() {
   SectionSpec tank = section("tank",
                              "A rectangular tank open at the top: walls at x min, x max and y min. It is the wall "
                              "polyline (x min, y min + height) -> (x min, y min) -> (x max, y min) -> (x max, y min + "
-                             "height) with the fluid on its left. Its required keys are needed only when it is "
-                             "enabled.");
-  tank.keys = {boolean("enabled", "true", "generate the tank (false: walls and obstacles only)"),
-               real("x min", "0.0", "inner face of the left wall [m]"),
-               real("x max", "", "inner face of the right wall [m]"),
-               real("y min", "0.0", "inner face of the bottom [m]"),
-               positive("height", "", "height of the side walls above y min [m]"),
-               integer("wall layers", "2", "layers of wall particles (pressure unknowns)", 1, 10),
-               integer("dummy layers", "2", "layers of dummy particles behind the walls", 0, 10)};
+                             "height) with the fluid on its left. In 3D a box open at the top: walls at x min, x "
+                             "max, y min and y max, the floor at z min, the side walls height above it. Its required "
+                             "keys are needed only when it is enabled.");
+  tank.keys = {
+      boolean("enabled", "true", "generate the tank (false: walls and obstacles only)"),
+      real("x min", "0.0", "inner face of the left wall [m]"),
+      real("x max", "", "inner face of the right wall [m]"),
+      real("y min", "0.0", "inner face of the bottom [m] (3D: of the front wall)"),
+      onlyIn(3, real("y max", "", "3D only: inner face of the back wall [m] (y min is then the front wall's)")),
+      onlyIn(3, real("z min", "0.0", "3D only: inner face of the floor [m] (height then measures from z min)")),
+      positive("height", "", "height of the side walls above y min [m]"),
+      integer("wall layers", "2", "layers of wall particles (pressure unknowns)", 1, 10),
+      integer("dummy layers", "2", "layers of dummy particles behind the walls", 0, 10)};
   SectionSpec fluid = section("fluid",
                               "Named rectangular blocks of fluid on the particle lattice (edges on the lattice). A "
-                              "case needs at least one fluid block or fluid polygon.",
+                              "case needs at least one fluid block or fluid polygon. In 3D boxes: y min and y max "
+                              "bound them from front to back, z min and z max from bottom to top.",
                               false, SectionKind::Collection);
-  fluid.keys = {real("x min", "", "left edge [m]"), real("x max", "", "right edge [m]"),
-                real("y min", "", "bottom edge [m]"), real("y max", "", "top edge [m]")};
+  fluid.keys = {real("x min", "", "left edge [m]"),
+                real("x max", "", "right edge [m]"),
+                real("y min", "", "bottom edge [m]"),
+                real("y max", "", "top edge [m]"),
+                onlyIn(3, real("z min", "", "3D only: bottom face [m]")),
+                onlyIn(3, real("z max", "", "3D only: top face [m]"))};
   const std::string layersDoc = "layers of wall particles (pressure unknowns)";
   const std::string dummyDoc = "layers of dummy particles behind the wall particles";
   SectionSpec walls = section(
@@ -297,10 +343,15 @@ SectionSpec geometrySection() {
       "obstacles",
       "Named solid obstacles: closed polygons (do not repeat the first vertex) with wall and dummy layers inside "
       "their edges; no fluid inside: a fluid region around an obstacle fills around it. Obstacles must not overlap "
-      "each other.",
+      "each other. In 3D an obstacle is an axis-aligned box (box, not points) inside the tank, hollow deeper than its "
+      "wall and dummy layers.",
       false, SectionKind::Collection);
-  obstacles.keys = {realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
-                    integer("wall layers", "2", layersDoc, 1, 10), integer("dummy layers", "2", dummyDoc, 0, 10)};
+  obstacles.keys = {
+      onlyIn(2, realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
+             "in 3D an obstacle is a box: give box"),
+      onlyIn(3, realList("box", "", "3D only: the solid box [x min, y min, z min, x max, y max, z max] [m]"),
+             "in 2D an obstacle is a polygon: give points"),
+      integer("wall layers", "2", layersDoc, 1, 10), integer("dummy layers", "2", dummyDoc, 0, 10)};
   SectionSpec fluidPolygons =
       section("fluid polygons",
               "Named polygons of fluid: the lattice points inside the polygon and below its still water level that are "
@@ -310,18 +361,22 @@ SectionSpec geometrySection() {
       realList("points", "", "the vertices [x0, y0, x1, y1, ...] [m], at least 3"),
       real("still water level", "inf", "fill only below this height [m] (leave it out to fill the whole polygon)")};
   SectionSpec geometry = section("geometry", "The walls (tank, wall polylines, obstacles) and the fluid.", true);
-  geometry.keys = {realList("lattice origin", "[0, 0]",
-                            "a corner of the particle lattice [x, y] [m] when the tank is disabled (with the tank "
-                            "enabled the lattice starts at its x min, y min)")};
-  geometry.sections = {tank, fluid, walls, obstacles, fluidPolygons};
+  geometry.keys = {in3D(realList("lattice origin", "[0, 0]",
+                                 "a corner of the particle lattice [x, y] [m] when the tank is disabled (with the "
+                                 "tank enabled the lattice starts at its x min, y min); in 3D [x, y, z] (the tank's "
+                                 "x min, y min, z min)"),
+                        "[0, 0, 0]")};
+  geometry.sections = {tank, fluid, onlyIn2D(walls), obstacles, onlyIn2D(fluidPolygons)};
   return geometry;
 }
 
 //! What is measured: probes, pressure and force sensors, wave gauges, the surge front.
 std::vector<SectionSpec> measurementSections() {
-  SectionSpec probes = section("probes", "Named probes: the particle nearest to (x, y) at t = 0, followed in time.",
-                               false, SectionKind::Collection);
+  SectionSpec probes =
+      section("probes", "Named probes: the particle nearest to (x, y) (3D: (x, y, z)) at t = 0, followed in time.",
+              false, SectionKind::Collection);
   probes.keys = {real("x", "", "x of the point [m]"), real("y", "", "y of the point [m]"),
+                 onlyIn(3, real("z", "", "3D only: z of the point [m]")),
                  choice("kind", "any", "which particles may be chosen", {"any", "fluid", "wall"})};
 
   SectionSpec pressureSensors =
@@ -362,7 +417,7 @@ std::vector<SectionSpec> measurementSections() {
               "stretch that starts at the fluid's left end, and an uncovered gap of 2 l0 or more ends it, so "
               "splash ahead of the front is ignored.");
   surgeFront.keys = {boolean("enabled", "false", "track the surge front")};
-  return {probes, pressureSensors, forceSensors, waveGauges, surgeFront};
+  return {probes, onlyIn2D(pressureSensors), onlyIn2D(forceSensors), onlyIn2D(waveGauges), onlyIn2D(surgeFront)};
 }
 
 //! wavemaker: the paddle.
@@ -385,7 +440,7 @@ SectionSpec wavemakerSection() {
            "replaces theory where the waves are nonlinear or the numerical flume damps them",
            0.0),
       text("motion file", "none", "CSV of time [s], displacement [m] >= 0 towards the fluid (table)")};
-  return wavemaker;
+  return onlyIn2D(wavemaker);
 }
 
 //! How the run is carried out: output, solver, distribution.
@@ -463,7 +518,8 @@ SectionSpec buildSchema() {
                       "MPS (MPS source + MPS gradient), CMPS (MPS source + CMPS gradient), CMPS-HS "
                       "(higher-order source + CMPS gradient), each with the standard Laplacian and collisions, or "
                       "enhanced (the later schemes together: see the scheme section and docs/methods.md)",
-                      {"MPS", "CMPS", "CMPS-HS", "enhanced"})};
+                      {"MPS", "CMPS", "CMPS-HS", "enhanced"}),
+               integer("dimension", "2", "2: x horizontal, y vertical; 3: x and y horizontal, z vertical", 2, 3)};
   root.sections.push_back(schemeSection());
   for (auto& s : operatorSections()) root.sections.push_back(std::move(s));
   root.sections.push_back(timeSection());
@@ -495,9 +551,11 @@ std::string join(const std::vector<std::string>& items) {
   return out.str();
 }
 
-std::string validNames(const SectionSpec& section) {
+//! The section's keys a case of the dimension may give (0: every key) and its sections.
+std::string validNames(const SectionSpec& section, int dimension) {
   std::vector<std::string> names;
-  for (const auto& k : section.keys) names.push_back("'" + k.name + "'");
+  for (const auto& k : section.keys)
+    if (usedIn(k, dimension)) names.push_back("'" + k.name + "'");
   for (const auto& s : section.sections) names.push_back("'" + s.name + "' (section)");
   return "valid: " + join(names);
 }
@@ -617,15 +675,16 @@ void checkValue(const Teuchos::ParameterEntry& entry, const KeySpec& key, Teucho
   }
 }
 
-void setDefault(const KeySpec& key, Teuchos::ParameterList& out) {
+void setDefault(const KeySpec& key, Teuchos::ParameterList& out, int dimension = 2) {
+  const std::string& value = defaultIn(key, dimension);
   switch (key.type) {
-    case ValueType::Real: out.set(key.name, std::stod(key.defaultValue)); break;
-    case ValueType::Integer: out.set(key.name, std::stoi(key.defaultValue)); break;
-    case ValueType::Boolean: out.set(key.name, key.defaultValue == "true"); break;
-    case ValueType::String: out.set(key.name, key.defaultValue); break;
+    case ValueType::Real: out.set(key.name, std::stod(value)); break;
+    case ValueType::Integer: out.set(key.name, std::stoi(value)); break;
+    case ValueType::Boolean: out.set(key.name, value == "true"); break;
+    case ValueType::String: out.set(key.name, value); break;
     case ValueType::RealList: {
       Teuchos::Array<double> values;
-      parseRealList(key.defaultValue, values);
+      parseRealList(value, values);
       out.set(key.name, values);
       break;
     }
@@ -643,37 +702,52 @@ bool disabled(const Teuchos::ParameterList& in, const std::vector<KeySpec>& keys
   return false;
 }
 
+//! Why a key of the other dimension cannot be given.
+std::string otherDimensionProblem(const KeySpec& key) {
+  std::string problem =
+      key.dimension == 3
+          ? "is used in 3D cases only (" + std::string(caseRootName) + "/dimension: 3), and this case is 2D"
+          : "is used in 2D cases only, and this case is 3D (" + std::string(caseRootName) + "/dimension: 3)";
+  if (!key.otherDimensionHint.empty()) problem += ": " + key.otherDimensionHint;
+  return problem;
+}
+
 void validateKeys(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const std::vector<KeySpec>& keys,
-                  const std::string& source, const std::string& path) {
+                  const std::string& source, const std::string& path, int dimension) {
   const bool relaxed = disabled(in, keys);
   for (const auto& key : keys) {
     const std::string keyPath = path + "/" + key.name;
+    if (!usedIn(key, dimension)) {  // not in this case's validated list
+      if (in.isParameter(key.name)) fail(source, keyPath, otherDimensionProblem(key));
+      continue;
+    }
     if (in.isParameter(key.name)) {
       if (in.isSublist(key.name))
         fail(source, keyPath, "expected a " + std::string(typeName(key.type)) + " value, got a section");
       checkValue(in.getEntry(key.name), key, out, source, keyPath);
-    } else if (key.defaultValue.empty() && relaxed) {
+    } else if (defaultIn(key, dimension).empty() && relaxed) {
       KeySpec zero = key;
       zero.defaultValue = key.type == ValueType::RealList ? "[]" : (key.type == ValueType::Boolean ? "false" : "0");
+      zero.default3D.clear();
       setDefault(zero, out);
-    } else if (key.defaultValue.empty()) {
+    } else if (defaultIn(key, dimension).empty()) {
       fail(source, keyPath, "required key is missing (" + key.doc + ")");
     } else {
-      setDefault(key, out);
+      setDefault(key, out, dimension);
     }
   }
 }
 
 void validateSection(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const SectionSpec& section,
-                     const std::string& source, const std::string& path);
+                     const std::string& source, const std::string& path, int dimension);
 
 void validateCollection(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const SectionSpec& section,
-                        const std::string& source, const std::string& path) {
+                        const std::string& source, const std::string& path, int dimension) {
   int items = 0;
   for (auto it = in.begin(); it != in.end(); ++it) {
     const std::string& name = in.name(it);
     if (!in.isSublist(name)) {
-      fail(source, path + "/" + name, "expected a named entry with keys " + validNames(section).substr(7));
+      fail(source, path + "/" + name, "expected a named entry with keys " + validNames(section, dimension).substr(7));
     }
     const auto& item = in.sublist(name);
     std::vector<std::string> known;
@@ -681,9 +755,11 @@ void validateCollection(const Teuchos::ParameterList& in, Teuchos::ParameterList
     for (auto jt = item.begin(); jt != item.end(); ++jt) {
       bool ok = false;
       for (const auto& k : known) ok = ok || k == item.name(jt);
-      if (!ok) fail(source, path + "/" + name + "/" + item.name(jt), "unknown key (" + validNames(section) + ")");
+      if (!ok) {
+        fail(source, path + "/" + name + "/" + item.name(jt), "unknown key (" + validNames(section, dimension) + ")");
+      }
     }
-    validateKeys(item, out.sublist(name), section.keys, source, path + "/" + name);
+    validateKeys(item, out.sublist(name), section.keys, source, path + "/" + name, dimension);
     ++items;
   }
   if (items < section.minimumItems) {
@@ -693,25 +769,41 @@ void validateCollection(const Teuchos::ParameterList& in, Teuchos::ParameterList
 
 // Keys the case leaves out whose default depends on the method take the method's default.
 void applyMethodDefaults(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const SectionSpec& section,
-                         const std::string& method) {
+                         const std::string& method, int dimension) {
   if (section.kind != SectionKind::Fixed) return;
   for (const auto& key : section.keys) {
-    if (in.isParameter(key.name)) continue;
+    if (in.isParameter(key.name) || !usedIn(key, dimension)) continue;
     for (const auto& [name, value] : key.methodDefaults) {
       if (name != method) continue;
       KeySpec k = key;
       k.defaultValue = value;
+      k.default3D.clear();
       setDefault(k, out);
     }
   }
   const Teuchos::ParameterList empty;
   for (const auto& sub : section.sections) {
-    applyMethodDefaults(in.isSublist(sub.name) ? in.sublist(sub.name) : empty, out.sublist(sub.name), sub, method);
+    applyMethodDefaults(in.isSublist(sub.name) ? in.sublist(sub.name) : empty, out.sublist(sub.name), sub, method,
+                        dimension);
+  }
+}
+
+//! Refuses, in a 3D case, a section that is available in 2D only: an entry of a collection, or a
+//! section enabled.
+void refuseIn3D(const Teuchos::ParameterList& in, const SectionSpec& section, const std::string& source,
+                const std::string& path) {
+  const std::string problem =
+      "available in 2D only for now, and this case is 3D (" + std::string(caseRootName) + "/dimension: 3)";
+  if (section.kind == SectionKind::Collection && in.numParams() > 0) {
+    fail(source, path, problem + ": remove its entries ('" + in.name(in.begin()) + "')");
+  }
+  if (section.kind == SectionKind::Fixed && in.isType<bool>("enabled") && in.get<bool>("enabled")) {
+    fail(source, path, problem + ": it cannot be enabled");
   }
 }
 
 void validateSection(const Teuchos::ParameterList& in, Teuchos::ParameterList& out, const SectionSpec& section,
-                     const std::string& source, const std::string& path) {
+                     const std::string& source, const std::string& path, int dimension) {
   for (auto it = in.begin(); it != in.end(); ++it) {
     const std::string& name = in.name(it);
     bool known = false;
@@ -721,17 +813,18 @@ void validateSection(const Teuchos::ParameterList& in, Teuchos::ParameterList& o
       known = true;
       if (!in.isSublist(name)) fail(source, path + "/" + name, "expected a section, got a value");
     }
-    if (!known) fail(source, path + "/" + name, "unknown key (" + validNames(section) + ")");
+    if (!known) fail(source, path + "/" + name, "unknown key (" + validNames(section, dimension) + ")");
   }
-  validateKeys(in, out, section.keys, source, path);
+  validateKeys(in, out, section.keys, source, path, dimension);
   for (const auto& sub : section.sections) {
     const std::string subPath = path + "/" + sub.name;
     if (!in.isSublist(sub.name) && sub.required) fail(source, subPath, "required section is missing (" + sub.doc + ")");
     const Teuchos::ParameterList empty;
     const auto& subIn = in.isSublist(sub.name) ? in.sublist(sub.name) : empty;
     auto& subOut = out.sublist(sub.name);
-    if (sub.kind == SectionKind::Fixed) validateSection(subIn, subOut, sub, source, subPath);
-    else if (sub.kind == SectionKind::Collection) validateCollection(subIn, subOut, sub, source, subPath);
+    if (sub.only2D && dimension == 3) refuseIn3D(subIn, sub, source, subPath);
+    if (sub.kind == SectionKind::Fixed) validateSection(subIn, subOut, sub, source, subPath, dimension);
+    else if (sub.kind == SectionKind::Collection) validateCollection(subIn, subOut, sub, source, subPath, dimension);
     else subOut.setParameters(subIn);
   }
 }
@@ -751,7 +844,21 @@ long long wholeSpacings(double length, double spacing, const std::string& source
   return static_cast<long long>(nearest);
 }
 
-void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
+//! trimps/dimension, checked (before the rest: the keys a case may give depend on it); 2 when it is
+//! not an integer (validateSection reports that).
+int caseDimension(const Teuchos::ParameterList& caseList, const std::string& source) {
+  if (!caseList.isParameter("dimension") || caseList.isSublist("dimension")) return 2;
+  for (const auto& key : schema().keys) {
+    if (key.name != "dimension") continue;
+    Teuchos::ParameterList checked;
+    checkValue(caseList.getEntry("dimension"), key, checked, source, std::string(caseRootName) + "/dimension");
+    return checked.get<int>("dimension");
+  }
+  return 2;
+}
+
+//! 2D: the tank and the fluid blocks.
+void checkPlaneGeometry(const Teuchos::ParameterList& c, const std::string& source) {
   const double l0 = c.sublist("particles").get<double>("spacing");
   const auto& tank = c.sublist("geometry").sublist("tank");
   const std::string tankPath = std::string(caseRootName) + "/geometry/tank";
@@ -808,6 +915,105 @@ void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
     }
     blocks.push_back(block);
   }
+}
+
+std::string interval(double a, double b) {
+  std::ostringstream out;
+  out << "[" << a << ", " << b << "]";
+  return out.str();
+}
+
+//! 3D: the box tank, the fluid boxes (inside the tank, faces on the lattice, not overlapping) and
+//! the obstacles' boxes (six coordinates; their shapes are checkAndGenerateBoxes').
+void checkBoxGeometry(const Teuchos::ParameterList& c, const std::string& source) {
+  const double l0 = c.sublist("particles").get<double>("spacing");
+  const auto& geometry = c.sublist("geometry");
+  const std::string root = std::string(caseRootName) + "/geometry";
+  const auto& origin = geometry.get<Teuchos::Array<double>>("lattice origin");
+  if (origin.size() != 3) {
+    fail(source, root + "/lattice origin",
+         "expected three coordinates [x, y, z] in 3D, got " + std::to_string(origin.size()));
+  }
+  const auto& tank = geometry.sublist("tank");
+  const std::string tankPath = root + "/tank";
+  const bool tankEnabled = tank.get<bool>("enabled");
+  const char* const axes[3] = {"x", "y", "z"};
+  double lo[3] = {origin[0], origin[1], origin[2]};
+  double hi[3] = {infinity, infinity, infinity};
+  if (tankEnabled) {
+    lo[0] = tank.get<double>("x min");
+    lo[1] = tank.get<double>("y min");
+    lo[2] = tank.get<double>("z min");
+    hi[0] = tank.get<double>("x max");
+    hi[1] = tank.get<double>("y max");
+    const double height = tank.get<double>("height");
+    hi[2] = lo[2] + height;
+    for (int a = 0; a < 2; ++a) {
+      const std::string name = std::string(axes[a]);
+      if (!(hi[a] > lo[a])) {
+        fail(source, tankPath + "/" + name + " max",
+             "must be greater than " + name + " min (" + std::to_string(lo[a]) + ")");
+      }
+    }
+    if (!(height > 0.0)) fail(source, tankPath + "/height", "must be greater than 0");
+    wholeSpacings(hi[0] - lo[0], l0, source, tankPath + "/x max");
+    wholeSpacings(hi[1] - lo[1], l0, source, tankPath + "/y max");
+    wholeSpacings(height, l0, source, tankPath + "/height");
+  }
+
+  struct Block {
+    std::string name;
+    double a[3], b[3];
+  };
+  std::vector<Block> blocks;
+  const auto& fluid = geometry.sublist("fluid");
+  const double slack = 1.0e-9 * l0;
+  for (auto it = fluid.begin(); it != fluid.end(); ++it) {
+    const auto& f = fluid.sublist(fluid.name(it));
+    const std::string path = root + "/fluid/" + fluid.name(it);
+    Block block{fluid.name(it), {}, {}};
+    for (int a = 0; a < 3; ++a) {
+      const std::string name = axes[a];
+      block.a[a] = f.get<double>(name + " min");
+      block.b[a] = f.get<double>(name + " max");
+      if (!(block.b[a] > block.a[a])) fail(source, path + "/" + name + " max", "must be greater than " + name + " min");
+    }
+    bool outside = false;
+    for (int a = 0; a < 3; ++a) outside = outside || block.a[a] < lo[a] - slack || block.b[a] > hi[a] + slack;
+    if (tankEnabled && outside) {
+      fail(source, path,
+           "fluid block " + interval(block.a[0], block.b[0]) + " x " + interval(block.a[1], block.b[1]) + " x " +
+               interval(block.a[2], block.b[2]) + " lies outside the tank interior " + interval(lo[0], hi[0]) + " x " +
+               interval(lo[1], hi[1]) + " x " + interval(lo[2], hi[2]));
+    }
+    // Faces on the tank's lattice, so fluid and wall particles keep the spacing l0 between them.
+    for (int a = 0; a < 3; ++a) {
+      const std::string name = axes[a];
+      wholeSpacings(block.a[a] - lo[a], l0, source, path + "/" + name + " min");
+      wholeSpacings(block.b[a] - lo[a], l0, source, path + "/" + name + " max");
+    }
+    for (const auto& other : blocks) {
+      bool overlap = true;
+      for (int a = 0; a < 3; ++a)
+        overlap = overlap && block.a[a] < other.b[a] - slack && other.a[a] < block.b[a] - slack;
+      if (overlap) fail(source, path, "overlaps fluid block '" + other.name + "'");
+    }
+    blocks.push_back(block);
+  }
+
+  const auto& obstacles = geometry.sublist("obstacles");
+  for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
+    const auto& box = obstacles.sublist(obstacles.name(it)).get<Teuchos::Array<double>>("box");
+    if (box.size() != 6) {
+      fail(source, root + "/obstacles/" + obstacles.name(it) + "/box",
+           "expected six coordinates [x min, y min, z min, x max, y max, z max], got " + std::to_string(box.size()));
+    }
+  }
+}
+
+void checkGeometry(const Teuchos::ParameterList& c, const std::string& source) {
+  if (c.get<int>("dimension") == 3) checkBoxGeometry(c, source);
+  else checkPlaneGeometry(c, source);
   // Probe and sensor names become CSV column names next to "time".
   for (const char* section : {"probes", "pressure sensors", "force sensors", "wave gauges"}) {
     const auto& items = c.sublist(section);
@@ -893,7 +1099,12 @@ void setTyped(Teuchos::ParameterList& list, const std::string& name, const std::
 }
 
 void describeSection(std::ostringstream& out, const SectionSpec& section, const std::string& path) {
-  out << "\n### `" << path << "`" << (section.required ? " (required)" : "") << "\n\n" << section.doc << "\n";
+  out << "\n### `" << path << "`" << (section.required ? " (required)" : "") << "\n\n" << section.doc;
+  if (section.only2D) {
+    out << " Available in 2D only for now: a 3D case "
+        << (section.kind == SectionKind::Collection ? "cannot have an entry." : "cannot enable it.");
+  }
+  out << "\n";
   if (section.kind == SectionKind::Collection) {
     out << "Each entry is a name with these keys:\n";
   }
@@ -907,7 +1118,10 @@ void describeSection(std::ostringstream& out, const SectionSpec& section, const 
       out << "| `" << k.name << "` | " << typeName(k.type) << " | "
           << (k.defaultValue.empty() ? "**required**" : "`" + k.defaultValue + "`");
       for (const auto& [method, value] : k.methodDefaults) out << " (" << method << ": `" << value << "`)";
+      if (!k.default3D.empty()) out << " (3D: `" << k.default3D << "`)";
       out << " | " << k.doc;
+      if (k.dimension == 2)
+        out << " (2D only" << (k.otherDimensionHint.empty() ? "" : "; " + k.otherDimensionHint) << ")";
       const std::string range = rangeText(k);
       if (range.rfind("valid", 0) == 0) out << " (" << range << ")";
       out << " |\n";
@@ -955,6 +1169,8 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
   }
   const auto parts = splitPath(assignment.substr(0, equals));
   const std::string value = assignment.substr(equals + 1);
+  // The valid names listed are the case's dimension's (as set so far).
+  const int dimension = caseList.isType<int>("dimension") && caseList.get<int>("dimension") == 3 ? 3 : 2;
   const SectionSpec* section = &schema();
   Teuchos::ParameterList* list = &caseList;
   bool freeForm = false;
@@ -965,7 +1181,8 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
     const SectionSpec* next = nullptr;
     for (const auto& s : section->sections) next = s.name == parts[k] ? &s : next;
     if (next == nullptr)
-      throw CaseError("--set " + assignment + ": unknown section '" + parts[k] + "' (" + validNames(*section) + ")");
+      throw CaseError("--set " + assignment + ": unknown section '" + parts[k] + "' (" +
+                      validNames(*section, dimension) + ")");
     section = next;
     freeForm = section->kind == SectionKind::FreeForm;
   }
@@ -973,15 +1190,17 @@ void applyOverride(Teuchos::ParameterList& caseList, const std::string& assignme
   if (!freeForm) {
     for (const auto& k : section->keys) key = k.name == parts.back() ? &k : key;
     if (key == nullptr)
-      throw CaseError("--set " + assignment + ": unknown key '" + parts.back() + "' (" + validNames(*section) + ")");
+      throw CaseError("--set " + assignment + ": unknown key '" + parts.back() + "' (" +
+                      validNames(*section, dimension) + ")");
   }
   setTyped(*list, parts.back(), value, key, assignment);
 }
 
 Teuchos::ParameterList validateCaseKeys(const Teuchos::ParameterList& caseList, const std::string& source) {
   Teuchos::ParameterList out(caseRootName);
-  validateSection(caseList, out, schema(), source, caseRootName);
-  applyMethodDefaults(caseList, out, schema(), out.get<std::string>("method"));
+  const int dimension = caseDimension(caseList, source);
+  validateSection(caseList, out, schema(), source, caseRootName, dimension);
+  applyMethodDefaults(caseList, out, schema(), out.get<std::string>("method"), dimension);
 
   // Solver sublists: the library defaults, overridden by the case, then checked by name.
   auto& solver = out.sublist("solver");

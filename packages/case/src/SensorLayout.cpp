@@ -260,4 +260,46 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
   return probes;
 }
 
+std::vector<Probe> chooseProbes3D(const Teuchos::ParameterList& c, const std::vector<SeedParticle3D>& particles,
+                                  const std::string& source) {
+  std::vector<Probe> probes;
+  const double l0 = c.sublist("particles").get<double>("spacing");
+  const auto& list = c.sublist("probes");
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const auto& entry = list.sublist(list.name(it));
+    Probe probe;
+    probe.name = list.name(it);
+    probe.x = entry.get<double>("x");
+    probe.y = entry.get<double>("y");
+    probe.z = entry.get<double>("z");
+    const std::string wanted = entry.get<std::string>("kind");
+    double best = std::numeric_limits<double>::infinity();
+    size_t index = 0;
+    for (size_t i = 0; i < particles.size(); ++i) {
+      if (wanted == "fluid" && particles[i].kind != ParticleKind::Fluid) continue;
+      if (wanted == "wall" && particles[i].kind != ParticleKind::Wall) continue;
+      const double d = std::hypot(particles[i].x - probe.x, particles[i].y - probe.y, particles[i].z - probe.z);
+      if (d < best - 1.0e-12 * l0 ||
+          (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < probe.globalId)) {
+        best = d;
+        probe.globalId = static_cast<long long>(i);
+        index = i;
+      }
+    }
+    if (!(best <= l0)) {
+      std::ostringstream msg;
+      msg << source << ": " << caseRootName << "/probes/" << probe.name << ": no "
+          << (wanted == "any" ? "" : wanted + " ") << "particle within one spacing (" << l0 << " m) of (" << probe.x
+          << ", " << probe.y << ", " << probe.z << ")";
+      throw CaseError(msg.str());
+    }
+    probe.distance = best;
+    probe.particleX = particles[index].x;
+    probe.particleY = particles[index].y;
+    probe.particleZ = particles[index].z;
+    probes.push_back(probe);
+  }
+  return probes;
+}
+
 }  // namespace trimps

@@ -89,7 +89,8 @@ struct CaseDescription {
   WavemakerSettings wavemaker;
 };
 
-//! Checks caseList (as read from a file, readCaseFile) completely and describes the run. Throws
+//! Checks caseList (as read from a file, readCaseFile) completely and describes the run: in 2D its
+//! geometry and particles, in 3D its boxGeometry and particles3D (the others left empty). Throws
 //! CaseError "<source>: <key path>: <problem>" on anything that cannot run: the schema's checks
 //! (CaseSchema.hpp), degenerate or overlapping geometry, a probe or sensor that does not sit where it
 //! should, an empty fine window, an unusable wavemaker design or motion file.
@@ -102,17 +103,23 @@ long long defaultMaximumParticleCount();
 //! describeCase(caseList, source).validated: the complete list, after every check.
 Teuchos::ParameterList validateCase(const Teuchos::ParameterList& caseList, const std::string& source);
 
-//! Lattice constants and options of every operator, from the validated case.
+//! Lattice constants (of the square lattice in 2D, of the cubic in 3D) and options of every operator,
+//! from the validated case.
 MpsParameters operatorParameters(const Teuchos::ParameterList& validatedCase);
 
 //! The method's preset with the case's scheme switches applied (scheme/<component> other than
 //! "method"; collision/enabled: false switches the collision stabilizer off).
 Method methodOfCase(const Teuchos::ParameterList& validatedCase);
 
-//! The geometry of a validated case (the point lists checked, the shapes not: checkAndGenerate).
+//! The geometry of a validated 2D case (the point lists checked, the shapes not: checkAndGenerate).
 CaseGeometry readCaseGeometry(const Teuchos::ParameterList& validatedCase);
 
-//! The initial particles of a validated case (Geometry.hpp: lattice, layers, global-id order).
+//! The box geometry of a validated 3D case (trimps/dimension: 3): the tank (its min corner (x min,
+//! y min, z min), its max corner (x max, y max, z min + height)), the obstacles' boxes and the fluid
+//! boxes (no still-water level), unchecked (checkAndGenerateBoxes checks it).
+BoxGeometry3D readCaseBoxGeometry(const Teuchos::ParameterList& validatedCase);
+
+//! The initial particles of a validated 2D case (Geometry.hpp: lattice, layers, global-id order).
 ParticleSet<2> buildInitialParticles(const Teuchos::ParameterList& validatedCase);
 
 }  // namespace trimps

@@ -9,6 +9,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include "trimps/geometry/BoxGeometry.hpp"
 #include "trimps/geometry/Geometry.hpp"
 
 namespace trimps {
@@ -81,5 +82,11 @@ SensorLayout placeSensors(const Teuchos::ParameterList& validatedCase, const Cas
 //! lowest global id). Throws CaseError if none lies within one spacing of the point.
 std::vector<Probe> chooseProbes(const Teuchos::ParameterList& validatedCase, const std::vector<SeedParticle>& particles,
                                 const std::string& source);
+
+//! The same in 3D: for each probe, the nearest particle of the requested kind to (x, y, z) (ties:
+//! lowest global id), its z and particleZ filled in. Throws CaseError if none lies within one
+//! spacing of the point.
+std::vector<Probe> chooseProbes3D(const Teuchos::ParameterList& validatedCase,
+                                  const std::vector<SeedParticle3D>& particles, const std::string& source);
 
 }  // namespace trimps
