@@ -121,58 +121,23 @@ int outOfMemory(const std::exception& e, const std::string& casePath, const std:
   return exitRunFailed;
 }
 
-int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& comm) {
-  const bool root = comm->getRank() == 0;
+// What runProgram has worked out before a Simulation exists: the command, the described case and
+// the options to run it with.
+struct Prepared {
   CommandLine command;
-  std::unique_ptr<trimps::Simulation> simulation;
-  std::string outputDirectory;  // known once the case's keys are checked
+  trimps::CaseDescription description;
+  trimps::SimulationOptions options;
+};
+
+// Sets up and runs the Simulation of the case's dimension; outputDirectory is where a set-up that runs
+// out of memory leaves its summary.json.
+template <int Dim>
+int runSimulation(Prepared prepared, const std::string& outputDirectory, const Teuchos::RCP<const trimps::Comm>& comm) {
+  const bool root = comm->getRank() == 0;
+  const CommandLine& command = prepared.command;
+  std::unique_ptr<trimps::Simulation<Dim>> simulation;
   try {
-    command = parse(argc, argv);
-    if (command.help || command.describe) {
-      if (root) std::cout << (command.help ? usage : trimps::describeCaseSchema());
-      return exitSuccess;
-    }
-    trimps::SimulationOptions options;
-    std::string caseText;
-    std::vector<std::string> overrides;
-    if (!command.restartDirectory.empty()) {
-      // The case as the run was made: its text and overrides from the checkpoint, then the new ones.
-      try {
-        options.restart =
-            std::make_shared<trimps::Checkpoint<2>>(trimps::readNewestCheckpoint<2>(command.restartDirectory));
-      } catch (const std::runtime_error& e) {
-        throw trimps::CaseError(std::string("--restart: ") + e.what());
-      }
-      if (options.restart->caseText.empty()) throw trimps::CaseError("--restart: the checkpoint holds no case text");
-      command.casePath = options.restart->state.caseSource;
-      caseText = options.restart->caseText;
-      overrides = options.restart->state.overrides;
-      options.outputDirectory = command.restartDirectory;
-    } else {
-      caseText = trimps::readCaseFileText(command.casePath);
-      options.outputDirectory = command.outputDirectory;
-    }
-    overrides.insert(overrides.end(), command.overrides.begin(), command.overrides.end());
-    Teuchos::ParameterList caseList = trimps::readCaseText(caseText, command.casePath);
-    for (const auto& assignment : overrides) {
-      try {
-        trimps::applyOverride(caseList, assignment);
-      } catch (const trimps::CaseError& e) {
-        throw trimps::CaseError(command.casePath + ": " + e.what());
-      }
-    }
-    // The directory as Simulation chooses it, before the particles are generated: a set-up that runs out
-    // of memory leaves its summary.json there.
-    outputDirectory =
-        options.outputDirectory.empty()
-            ? trimps::validateCaseKeys(caseList, command.casePath).sublist("output").get<std::string>("directory")
-            : options.outputDirectory;
-    options.caseSource = command.casePath;
-    options.quiet = command.quiet;
-    options.caseText = caseText;
-    options.overrides = overrides;
-    options.stopRequested = [] { return stopSignal != 0; };
-    simulation = std::make_unique<trimps::Simulation>(caseList, comm, options);
+    simulation = std::make_unique<trimps::Simulation<Dim>>(std::move(prepared.description), comm, prepared.options);
     if (!command.preview) {
       const auto mode = !command.restartDirectory.empty() ? trimps::RunDirectoryMode::Restart
                         : command.overwrite               ? trimps::RunDirectoryMode::Overwrite
@@ -180,7 +145,7 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
       trimps::prepareRunDirectory(simulation->outputDirectory(), mode, *comm);
     }
   } catch (const trimps::CaseError& e) {
-    if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
+    if (root) std::cerr << "trimps: error: " << e.what() << "\n";
     return exitUsage;
   } catch (const std::exception& e) {
     if (!trimps::isOutOfMemory(e)) throw;
@@ -188,10 +153,11 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
   }
   if (root) {
     const auto counts = simulation->particleCounts();
-    std::cout << "trimps: " << command.casePath << ": method " << simulation->validatedCase().get<std::string>("method")
-              << ", " << counts.fluid << " fluid + " << counts.wall << " wall + " << counts.dummy
-              << " dummy particles, " << comm->getSize() << " rank(s), output in "
-              << std::filesystem::absolute(simulation->outputDirectory()).string() << std::endl;
+    std::cout << "trimps: " << command.casePath << ": " << (Dim == 3 ? "3D, " : "") << "method "
+              << simulation->validatedCase().template get<std::string>("method") << ", " << counts.fluid << " fluid + "
+              << counts.wall << " wall + " << counts.dummy << " dummy particles, " << comm->getSize()
+              << " rank(s), output in " << std::filesystem::absolute(simulation->outputDirectory()).string()
+              << std::endl;
   }
   trimps::RunStatus status = trimps::RunStatus::Completed;
   try {
@@ -229,6 +195,84 @@ int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& co
     return exitInterrupted;
   }
   return status == trimps::RunStatus::Completed ? exitSuccess : exitRunFailed;
+}
+
+// The newest checkpoint of the run directory, of its dimension, into options; returns its case text,
+// case path and overrides through the references.
+void readRestart(const std::string& directory, trimps::SimulationOptions& options, std::string& caseText,
+                 std::string& casePath, std::vector<std::string>& overrides) {
+  auto take = [&](const auto& checkpoint) {
+    if (checkpoint->caseText.empty()) throw trimps::CaseError("--restart: the checkpoint holds no case text");
+    casePath = checkpoint->state.caseSource;
+    caseText = checkpoint->caseText;
+    overrides = checkpoint->state.overrides;
+  };
+  try {
+    if (trimps::newestCheckpointDimension(directory) == 3) {
+      options.restart3D = std::make_shared<trimps::Checkpoint<3>>(trimps::readNewestCheckpoint<3>(directory));
+    } else {
+      options.restart = std::make_shared<trimps::Checkpoint<2>>(trimps::readNewestCheckpoint<2>(directory));
+    }
+  } catch (const std::runtime_error& e) {
+    throw trimps::CaseError(std::string("--restart: ") + e.what());
+  }
+  if (options.restart3D) take(options.restart3D);
+  else take(options.restart);
+}
+
+int runProgram(int argc, char** argv, const Teuchos::RCP<const trimps::Comm>& comm) {
+  const bool root = comm->getRank() == 0;
+  Prepared prepared;
+  CommandLine& command = prepared.command;
+  trimps::SimulationOptions& options = prepared.options;
+  std::string outputDirectory;  // known once the case's keys are checked
+  try {
+    command = parse(argc, argv);
+    if (command.help || command.describe) {
+      if (root) std::cout << (command.help ? usage : trimps::describeCaseSchema());
+      return exitSuccess;
+    }
+    std::string caseText;
+    std::vector<std::string> overrides;
+    if (!command.restartDirectory.empty()) {
+      // The case as the run was made: its text and overrides from the checkpoint, then the new ones.
+      readRestart(command.restartDirectory, options, caseText, command.casePath, overrides);
+      options.outputDirectory = command.restartDirectory;
+    } else {
+      caseText = trimps::readCaseFileText(command.casePath);
+      options.outputDirectory = command.outputDirectory;
+    }
+    overrides.insert(overrides.end(), command.overrides.begin(), command.overrides.end());
+    Teuchos::ParameterList caseList = trimps::readCaseText(caseText, command.casePath);
+    for (const auto& assignment : overrides) {
+      try {
+        trimps::applyOverride(caseList, assignment);
+      } catch (const trimps::CaseError& e) {
+        throw trimps::CaseError(command.casePath + ": " + e.what());
+      }
+    }
+    // The directory as Simulation chooses it, before the particles are generated: a set-up that runs out
+    // of memory leaves its summary.json there.
+    outputDirectory =
+        options.outputDirectory.empty()
+            ? trimps::validateCaseKeys(caseList, command.casePath).sublist("output").get<std::string>("directory")
+            : options.outputDirectory;
+    options.caseSource = command.casePath;
+    options.quiet = command.quiet;
+    options.caseText = caseText;
+    options.overrides = overrides;
+    options.stopRequested = [] { return stopSignal != 0; };
+    prepared.description = trimps::describeCase(caseList, command.casePath);
+  } catch (const trimps::CaseError& e) {
+    if (root) std::cerr << "trimps: error: " << e.what() << "\n" << (command.casePath.empty() ? usage : "");
+    return exitUsage;
+  } catch (const std::exception& e) {
+    if (!trimps::isOutOfMemory(e)) throw;
+    return outOfMemory(e, command.casePath, outputDirectory, *comm);
+  }
+  // One code path per dimension, chosen here once.
+  if (prepared.description.dimension == 3) return runSimulation<3>(std::move(prepared), outputDirectory, comm);
+  return runSimulation<2>(std::move(prepared), outputDirectory, comm);
 }
 
 }  // namespace

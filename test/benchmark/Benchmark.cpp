@@ -286,7 +286,7 @@ Row runOne(const Options& o, double spacing, const std::string& directory,
   options.outputDirectory = directory;
   options.quiet = true;
   const auto t0 = std::chrono::steady_clock::now();
-  trimps::Simulation simulation(damBreakCase(o, spacing, directory), comm, options);
+  trimps::Simulation<2> simulation(damBreakCase(o, spacing, directory), comm, options);
   row.setupSeconds = maxOverRanks(*comm, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   row.status = trimps::runStatusName(simulation.run());
   const auto& s = simulation.statistics();
@@ -481,7 +481,7 @@ ScalingRow runScaling(const Options& o, double spacing, const std::string& direc
   options.quiet = true;
   comm->barrier();
   auto t0 = std::chrono::steady_clock::now();
-  trimps::Simulation simulation(damBreakCase(o, spacing, directory), comm, options);
+  trimps::Simulation<2> simulation(damBreakCase(o, spacing, directory), comm, options);
   mine[rfSetupSeconds] = seconds(t0, std::chrono::steady_clock::now());
   row.counts = simulation.particleCounts();
   row.tolerance = simulation.validatedCase().sublist("solver").sublist("Belos").get<double>("Convergence Tolerance");

@@ -28,3 +28,10 @@ add_test(NAME dam_break_wall_pressure_enhanced
   COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_wall_pressure.py $<TARGET_FILE:trimps>
           ${PROJECT_SOURCE_DIR}/examples/dam_break/buchner.yaml ${CMAKE_CURRENT_BINARY_DIR}/buchner_enhanced)
 set_tests_properties(dam_break_wall_pressure_enhanced PROPERTIES LABELS "validation" TIMEOUT 600)
+
+# The 3D dam break in a narrow tank (examples/dam_break/koshizuka_oka_3d.yaml) against the 2D case at
+# the same spacing: surge fronts within 0.15 a (basis in check_front_3d.py). About 35 s.
+add_test(NAME dam_break_3d_narrow_tank_front
+  COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_front_3d.py $<TARGET_FILE:trimps>
+          ${PROJECT_SOURCE_DIR}/examples/dam_break ${CMAKE_CURRENT_BINARY_DIR}/narrow_tank_3d)
+set_tests_properties(dam_break_3d_narrow_tank_front PROPERTIES LABELS "validation" TIMEOUT 600)

@@ -5,6 +5,14 @@ trimps_add_gtest(test_hydrostatic_validation
   LABELS validation
   TIMEOUT 900)
 
+# The 3D hydrostatic tank against the 2D one at the same spacing, and against hydrostatics
+# (about 1.5 minutes on one core).
+trimps_add_gtest(test_hydrostatic_3d_validation
+  SOURCES Hydrostatic3DValidationTest.cpp
+  LIBS trimps_driver
+  LABELS validation
+  TIMEOUT 900)
+
 trimps_add_gtest(test_wavemaker
   SOURCES WavemakerTest.cpp
   LIBS trimps_driver
@@ -70,6 +78,28 @@ foreach(ranks 2 3)
                        LABELS "mpi;validation" PROCESSORS ${ranks} TIMEOUT 600)
 endforeach()
 
+# The same in 3D (small_tank_3d.yaml: 3792 particles, 50 steps; small_dam_break_3d.yaml: 7232
+# particles, the front reaching the right wall by 0.11 s): 1 rank against 2 or 3, and two runs on
+# them bit-identical. Measured on 2 and 3 ranks, CMPS-HS: tank 2.0e-9 of the largest pressure and
+# 1.9e-12 m; dam break to 0.15 s 1.3e-8 and 1.4e-10 m (408 and 330 migrations). Enhanced: tank
+# 1.7e-9 and 3.4e-12 m; dam break to 0.08 s (before the impact, as in 2D) 3.2e-8 and 1.2e-9 m. The
+# tolerances keep a factor of 30 or more above those. The dam break runs on 3 ranks for CMPS-HS and
+# on 2 for enhanced (a minute each: the CI's time goes where it checks most).
+function(trimps_compare_ranks_3d name case ranks pressure position migrations)
+  add_test(NAME compare_ranks_${name}_np${ranks}
+    COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:trimps>
+            ${CMAKE_CURRENT_SOURCE_DIR}/${case} ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_${name}_np${ranks}
+            ${ranks} ${pressure} ${position} ${migrations} ${ARGN} ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
+  set_tests_properties(compare_ranks_${name}_np${ranks} PROPERTIES LABELS "mpi;validation" PROCESSORS ${ranks}
+                       TIMEOUT 600)
+endfunction()
+trimps_compare_ranks_3d(tank_3d small_tank_3d.yaml 2 1e-6 1e-9 0)
+trimps_compare_ranks_3d(tank_3d small_tank_3d.yaml 3 1e-6 1e-9 0)
+trimps_compare_ranks_3d(dam_break_3d small_dam_break_3d.yaml 3 1e-6 1e-8 50)
+trimps_compare_ranks_3d(tank_3d_enhanced small_tank_3d.yaml 2 1e-6 1e-9 0 --set=method=enhanced)
+trimps_compare_ranks_3d(dam_break_3d_enhanced small_dam_break_3d.yaml 2 1e-6 1e-7 20 --set=method=enhanced
+                        --set=time/end=0.08)
+
 # The case-file reference (docs/case-reference.md) is generated from the schema: keep them equal
 # (check_readme_reference.py ... --update regenerates it).
 add_test(NAME case_reference_matches_schema
@@ -86,11 +116,10 @@ trimps_add_gtest(test_run_directory
 # Checkpoints, restarts and signals (restart_tests.py): a run stopped by SIGKILL or SIGTERM and
 # restarted gives byte-identical CSV files, XDMF index and snapshots to the run that never stopped,
 # on 1 and 2 ranks; on another rank count it agrees within the solver tolerance.
-foreach(check kill_and_restart_np1 sigterm_and_restart_np1 extend wall_clock second_signal bad_restart
-              kill_and_restart_np2 sigterm_and_restart_np2 other_rank_count)
-  add_test(NAME restart_${check}
+function(trimps_restart_test name case check)
+  add_test(NAME ${name}
     COMMAND ${TRIMPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/restart_tests.py $<TARGET_FILE:trimps>
-            ${CMAKE_CURRENT_SOURCE_DIR}/small_dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart_${check} ${check}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${case} ${CMAKE_CURRENT_BINARY_DIR}/${name} ${check}
             ${TRIMPS_MPIEXEC} ${TRIMPS_MPIEXEC_FLAGS})
   set(labels cli)
   set(processors 1)
@@ -98,5 +127,14 @@ foreach(check kill_and_restart_np1 sigterm_and_restart_np1 extend wall_clock sec
     set(labels "cli;mpi")
     set(processors 2)
   endif()
-  set_tests_properties(restart_${check} PROPERTIES LABELS "${labels}" PROCESSORS ${processors} TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS ${processors} TIMEOUT 600)
+endfunction()
+foreach(check kill_and_restart_np1 sigterm_and_restart_np1 extend wall_clock second_signal bad_restart
+              kill_and_restart_np2 sigterm_and_restart_np2 other_rank_count)
+  trimps_restart_test(restart_${check} small_dam_break.yaml ${check})
+endforeach()
+# And in 3D (small_dam_break_3d.yaml, no sensors): byte-identical after a kill on 1 rank and a
+# SIGTERM on 2, and within the solver tolerance on another rank count.
+foreach(check kill_and_restart_np1 sigterm_and_restart_np2 other_rank_count)
+  trimps_restart_test(restart_3d_${check} small_dam_break_3d.yaml ${check})
 endforeach()

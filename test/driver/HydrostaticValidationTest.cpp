@@ -54,7 +54,7 @@ struct HydrostaticRun {
 };
 
 // Mean height of the owned fluid particles (one rank: all of them).
-double fluidCentreHeight(const trimps::Simulation& simulation) {
+double fluidCentreHeight(const trimps::Simulation<2>& simulation) {
   const auto host = trimps::copyToHost(simulation.particles());
   double sum = 0.0;
   long long count = 0;
@@ -69,7 +69,7 @@ double fluidCentreHeight(const trimps::Simulation& simulation) {
 HydrostaticRun run(const std::string& method) {
   trimps::SimulationOptions options;
   options.quiet = true;
-  trimps::Simulation simulation(hydrostaticCase(method), Teuchos::DefaultComm<int>::getComm(), options);
+  trimps::Simulation<2> simulation(hydrostaticCase(method), Teuchos::DefaultComm<int>::getComm(), options);
   const auto& probe = simulation.probes().at(0);
   HydrostaticRun result;
   result.theory = density * gravity * (depth - probe.particleY);

@@ -82,7 +82,7 @@ struct Series {
 Series run(const std::string& method) {
   trimps::SimulationOptions options;
   options.quiet = true;
-  trimps::Simulation simulation(stillWater(method), Teuchos::DefaultComm<int>::getComm(), options);
+  trimps::Simulation<2> simulation(stillWater(method), Teuchos::DefaultComm<int>::getComm(), options);
   const auto& names = simulation.sensors().columnNames();
   Series s;
   while (simulation.time() < endTime * (1.0 - 1.0e-12)) {
@@ -150,7 +150,7 @@ TEST(Sensors, GaugeAndFrontOfStillWater) {
 TEST(Sensors, VolumeGaugeReadsTheStillWaterDepth) {
   trimps::SimulationOptions options;
   options.quiet = true;
-  trimps::Simulation simulation(stillWater("CMPS-HS"), Teuchos::DefaultComm<int>::getComm(), options);
+  trimps::Simulation<2> simulation(stillWater("CMPS-HS"), Teuchos::DefaultComm<int>::getComm(), options);
   const auto& names = simulation.sensors().columnNames();
   const size_t column = std::find(names.begin(), names.end(), "middle volume") - names.begin();
   ASSERT_LT(column, names.size());
@@ -172,7 +172,7 @@ TEST(Sensors, VolumeGaugeFluctuatesLessThanTheTopGauge) {
 
 void expectRejected(Teuchos::ParameterList c, const std::string& fragment) {
   try {
-    trimps::Simulation simulation(c, Teuchos::DefaultComm<int>::getComm());
+    trimps::Simulation<2> simulation(c, Teuchos::DefaultComm<int>::getComm());
     ADD_FAILURE() << "accepted a case that should fail with '" << fragment << "'";
   } catch (const trimps::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

@@ -58,7 +58,7 @@ const FlumeRun& run() {
     trimps::SimulationOptions options;
     options.quiet = true;
     const auto comm = Teuchos::DefaultComm<int>::getComm();
-    trimps::Simulation simulation(flume(), comm, options);
+    trimps::Simulation<2> simulation(flume(), comm, options);
     out.design = trimps::designRegularWave(height, period, depth);
     const trimps::PistonMotion paddle(out.design.stroke, period, 2.0, true);
     auto fluidCount = [&] {

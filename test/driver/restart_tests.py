@@ -40,6 +40,11 @@ import sys
 import time
 
 COMPARED = ["probes.csv", "sensors.csv", "steps.csv", "particles.xdmf"]
+
+
+def written(directory, names):
+    """The files of names that the run in directory wrote (a case without sensors has no sensors.csv)."""
+    return [name for name in names if os.path.exists(os.path.join(directory, name))]
 CHECKPOINT_ARGS = ["--set", "output/checkpoint interval=0.033", "--quiet"]
 
 
@@ -147,7 +152,9 @@ def uninterrupted(runner, ranks):
 
 
 def compare_byte_for_byte(reference, restarted):
-    for name in COMPARED:
+    compared = written(reference, COMPARED)
+    check("probes.csv" in compared and "particles.xdmf" in compared, "the reference run wrote no probes or index")
+    for name in compared:
         check(filecmp.cmp(os.path.join(reference, name), os.path.join(restarted, name), shallow=False),
               "%s differs between the uninterrupted and the restarted run" % name)
     ours, theirs = sorted(os.listdir(os.path.join(reference, "snapshots"))), sorted(
@@ -161,7 +168,7 @@ def compare_byte_for_byte(reference, restarted):
         check(a[key] == b[key], "summary.json %s: %r against %r" % (key, a[key], b[key]))
     check(a["ppe"] == b["ppe"] or all(a["ppe"][k] == b["ppe"][k] for k in a["ppe"] if "seconds" not in k),
           "summary.json ppe differs: %r against %r" % (a["ppe"], b["ppe"]))
-    print("byte-identical: %s and %d snapshots" % (", ".join(COMPARED), len(ours)))
+    print("byte-identical: %s and %d snapshots" % (", ".join(compared), len(ours)))
 
 
 def restart(runner, name, ranks, extra=()):
@@ -234,7 +241,8 @@ def other_rank_count(runner):
         with open(os.path.join(directory, file)) as f:
             return list(csv.reader(f))
 
-    for file, tolerance in [("probes.csv", 1e-5), ("sensors.csv", 1e-5)]:
+    for file in written(reference, ["probes.csv", "sensors.csv"]):
+        tolerance = 1e-5
         a, b = rows(reference, file), rows(runner.path(name), file)
         check(len(a) == len(b) and a[0] == b[0], "%s: %d against %d rows" % (file, len(a), len(b)))
         columns = list(zip(*[[float(v) for v in row] for row in a[1:]]))

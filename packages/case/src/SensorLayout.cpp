@@ -219,8 +219,47 @@ SensorLayout placeSensors(const Teuchos::ParameterList& c, const CaseGeometry& g
   return layout;
 }
 
-std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vector<SeedParticle>& particles,
-                                const std::string& source) {
+namespace {
+
+// What differs between 2D and 3D probes: the point read from the case, its distance to a seed, the
+// seed's place, and the point in a message.
+void readPoint(const Teuchos::ParameterList& entry, Probe& probe, const SeedParticle&) {
+  probe.x = entry.get<double>("x");
+  probe.y = entry.get<double>("y");
+}
+void readPoint(const Teuchos::ParameterList& entry, Probe& probe, const SeedParticle3D&) {
+  probe.x = entry.get<double>("x");
+  probe.y = entry.get<double>("y");
+  probe.z = entry.get<double>("z");
+}
+double distanceTo(const Probe& probe, const SeedParticle& p) { return std::hypot(p.x - probe.x, p.y - probe.y); }
+double distanceTo(const Probe& probe, const SeedParticle3D& p) {
+  return std::hypot(p.x - probe.x, p.y - probe.y, p.z - probe.z);
+}
+void placeAt(Probe& probe, const SeedParticle& p) {
+  probe.particleX = p.x;
+  probe.particleY = p.y;
+}
+void placeAt(Probe& probe, const SeedParticle3D& p) {
+  probe.particleX = p.x;
+  probe.particleY = p.y;
+  probe.particleZ = p.z;
+}
+std::string pointText(const Probe& probe, const SeedParticle&) {
+  std::ostringstream text;
+  text << "(" << probe.x << ", " << probe.y << ")";
+  return text.str();
+}
+std::string pointText(const Probe& probe, const SeedParticle3D&) {
+  std::ostringstream text;
+  text << "(" << probe.x << ", " << probe.y << ", " << probe.z << ")";
+  return text.str();
+}
+
+//! Each probe follows the particle (of the kind asked for) nearest its point; on a tie, the lowest id.
+template <class Seed>
+std::vector<Probe> chooseNearestParticles(const Teuchos::ParameterList& c, const std::vector<Seed>& particles,
+                                          const std::string& source) {
   std::vector<Probe> probes;
   const double l0 = c.sublist("particles").get<double>("spacing");
   const auto& list = c.sublist("probes");
@@ -228,8 +267,7 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
     const auto& entry = list.sublist(list.name(it));
     Probe probe;
     probe.name = list.name(it);
-    probe.x = entry.get<double>("x");
-    probe.y = entry.get<double>("y");
+    readPoint(entry, probe, Seed{});
     const std::string wanted = entry.get<std::string>("kind");
     double best = std::numeric_limits<double>::infinity();
     size_t index = 0;
@@ -237,7 +275,7 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
       const int kind = kindCode(particles[i].kind);
       if (wanted == "fluid" && kind != kindCode(ParticleKind::Fluid)) continue;
       if (wanted == "wall" && kind != kindCode(ParticleKind::Wall)) continue;
-      const double d = std::hypot(particles[i].x - probe.x, particles[i].y - probe.y);
+      const double d = distanceTo(probe, particles[i]);
       if (d < best - 1.0e-12 * l0 ||
           (std::abs(d - best) <= 1.0e-12 * l0 && static_cast<long long>(i) < probe.globalId)) {
         best = d;
@@ -248,16 +286,27 @@ std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vect
     if (!(best <= l0)) {
       std::ostringstream msg;
       msg << source << ": " << caseRootName << "/probes/" << probe.name << ": no "
-          << (wanted == "any" ? "" : wanted + " ") << "particle within one spacing (" << l0 << " m) of (" << probe.x
-          << ", " << probe.y << ")";
+          << (wanted == "any" ? "" : wanted + " ") << "particle within one spacing (" << l0 << " m) of "
+          << pointText(probe, Seed{});
       throw CaseError(msg.str());
     }
     probe.distance = best;
-    probe.particleX = particles[index].x;
-    probe.particleY = particles[index].y;
+    placeAt(probe, particles[index]);
     probes.push_back(probe);
   }
   return probes;
+}
+
+}  // namespace
+
+std::vector<Probe> chooseProbes(const Teuchos::ParameterList& c, const std::vector<SeedParticle>& particles,
+                                const std::string& source) {
+  return chooseNearestParticles(c, particles, source);
+}
+
+std::vector<Probe> chooseProbes3D(const Teuchos::ParameterList& c, const std::vector<SeedParticle3D>& particles,
+                                  const std::string& source) {
+  return chooseNearestParticles(c, particles, source);
 }
 
 }  // namespace trimps

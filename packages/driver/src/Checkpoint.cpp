@@ -274,6 +274,17 @@ std::string writeCheckpoint(const std::string& runDirectory, const DistributedPa
   return path.string();
 }
 
+int newestCheckpointDimension(const std::string& runDirectory) {
+  const fs::path directory = checkpointDirectory(runDirectory);
+  const std::vector<fs::path> found = listCheckpoints(directory);
+  if (found.empty()) return 2;  // readNewestCheckpoint says what is missing
+  try {
+    return particleFileDimension(found.back().string());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read the checkpoint '" + found.back().string() + "': " + e.what());
+  }
+}
+
 template <int Dim>
 Checkpoint<Dim> readNewestCheckpoint(const std::string& runDirectory) {
   const fs::path directory = checkpointDirectory(runDirectory);

@@ -57,16 +57,17 @@ Json phaseSummary(const PhaseTimes& t) {
               {"output", t.output}};
 }
 
-Json probesSummary(const std::vector<Probe>& probes) {
+Json probesSummary(const std::vector<Probe>& probes, int dimension) {
   Json list = Json::array();
   for (const auto& p : probes) {
-    list.push_back(Json{{"name", p.name},
-                        {"x", p.x},
-                        {"y", p.y},
-                        {"particle id", p.globalId},
-                        {"distance", p.distance},
-                        {"particle x", p.particleX},
-                        {"particle y", p.particleY}});
+    Json probe{{"name", p.name}, {"x", p.x}, {"y", p.y}};
+    if (dimension == 3) probe["z"] = p.z;
+    probe["particle id"] = p.globalId;
+    probe["distance"] = p.distance;
+    probe["particle x"] = p.particleX;
+    probe["particle y"] = p.particleY;
+    if (dimension == 3) probe["particle z"] = p.particleZ;
+    list.push_back(probe);
   }
   return list;
 }
@@ -146,7 +147,8 @@ void writeSetupFailureSummary(const std::string& directory, const std::string& c
   });
 }
 
-Json Simulation::checkpointSummary() const {
+template <int Dim>
+Json Simulation<Dim>::checkpointSummary() const {
   Json restarts = Json::array();
   for (const RestartRecord& r : restarts_)
     restarts.push_back(Json{{"step", r.step}, {"time", r.time}, {"ranks", r.ranks}});
@@ -162,7 +164,8 @@ Json Simulation::checkpointSummary() const {
   return checkpoints;
 }
 
-void Simulation::writeSummary() const {
+template <int Dim>
+void Simulation<Dim>::writeSummary() const {
   // Collective first: the largest communication volume of any rank.
   const CommunicationVolume volume = distributed_->communicationVolume();
   const long long migrationBytes = globalMaximum(*comm_, volume.migration);
@@ -211,11 +214,25 @@ void Simulation::writeSummary() const {
                      {"ppe", ppe},
                      {"phase seconds", phaseSummary(stepper_->phaseTimes())},
                      {"options", optionsSummary(case_.parameters, case_.method, case_.time)},
-                     {"probes", probesSummary(case_.probes)},
+                     {"probes", probesSummary(case_.probes, Dim)},
                      {"sensors", sensorsSummary(sensors_)},
                      {"wavemaker", wavemakerSummary(case_.wavemaker)},
                      {"checkpoints", checkpointSummary()}};
+  if (Dim == 3) {  // a 2D run's summary is as it has always been
+    Json withDimension;
+    for (auto item = summary.begin(); item != summary.end(); ++item) {
+      withDimension[item.key()] = item.value();
+      if (item.key() == "method") withDimension["dimension"] = Dim;
+    }
+    writeJsonFile(outputDirectory_ + "/summary.json", withDimension);
+    return;
+  }
   writeJsonFile(outputDirectory_ + "/summary.json", summary);
 }
+
+template Json Simulation<2>::checkpointSummary() const;
+template Json Simulation<3>::checkpointSummary() const;
+template void Simulation<2>::writeSummary() const;
+template void Simulation<3>::writeSummary() const;
 
 }  // namespace trimps

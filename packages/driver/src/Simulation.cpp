@@ -144,8 +144,9 @@ struct RunFiles {
 };
 
 //! The particles of a checkpoint as a particle set (all owned).
-ParticleSet<2> particleSetOf(const HostParticles<2>& host) {
-  ParticleSet<2> p(host.size());
+template <int Dim>
+ParticleSet<Dim> particleSetOf(const HostParticles<Dim>& host) {
+  ParticleSet<Dim> p(host.size());
   Kokkos::deep_copy(p.position, host.position);
   Kokkos::deep_copy(p.velocity, host.velocity);
   Kokkos::deep_copy(p.pressure, host.pressure);
@@ -156,7 +157,27 @@ ParticleSet<2> particleSetOf(const HostParticles<2>& host) {
   return p;
 }
 
+//! The case's generated particles as a particle set (all owned).
+template <int Dim>
+ParticleSet<Dim> initialParticles(const CaseDescription& description) {
+  if constexpr (Dim == 3) {
+    return makeParticleSet(description.particles3D);
+  } else {
+    return makeParticleSet(description.particles);
+  }
+}
+
 }  // namespace
+
+template <>
+const Checkpoint<2>* restartCheckpoint<2>(const SimulationOptions& options) {
+  return options.restart.get();
+}
+
+template <>
+const Checkpoint<3>* restartCheckpoint<3>(const SimulationOptions& options) {
+  return options.restart3D.get();
+}
 
 bool isOutOfMemory(const std::exception& e) {
   // By its text as well: agreeOnFailure raises a std::bad_alloc as a std::runtime_error with its message.
@@ -171,29 +192,38 @@ std::string firstLine(const std::exception& e) {
   return text.substr(0, text.find('\n'));
 }
 
-Simulation::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options)
+template <int Dim>
+Simulation<Dim>::Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm,
+                            SimulationOptions options)
     : Simulation(describeCase(caseList, options.caseSource), std::move(comm), options) {}
 
-Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options)
+template <int Dim>
+Simulation<Dim>::Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options)
     : comm_(std::move(comm)), options_(std::move(options)), case_(std::move(description)) {
   {
     // Every rank holds the whole case (generated, or a checkpoint's), then keeps its share; the
     // generated set is freed here.
-    const Checkpoint<2>* restart = options_.restart.get();
-    if (restart && static_cast<std::size_t>(restart->particles.size()) != case_.particles.size()) {
+    const Checkpoint<Dim>* restart = restartCheckpoint<Dim>(options_);
+    if (case_.dimension != Dim) {
+      throw CaseError(case_.source + ": trimps/dimension: the case is " + std::to_string(case_.dimension) +
+                      "D, this run " + std::to_string(Dim) + "D");
+    }
+    const std::size_t generated = Dim == 3 ? case_.particles3D.size() : case_.particles.size();
+    if (restart && static_cast<std::size_t>(restart->particles.size()) != generated) {
       throw CaseError(restart->path + ": the checkpoint holds " + std::to_string(restart->particles.size()) +
-                      " particles, the case generates " + std::to_string(case_.particles.size()) +
+                      " particles, the case generates " + std::to_string(generated) +
                       ": its geometry or spacing was changed");
     }
-    const ParticleSet<2> all = restart ? particleSetOf(restart->particles) : makeParticleSet(case_.particles);
+    const ParticleSet<Dim> all = restart ? particleSetOf(restart->particles) : initialParticles<Dim>(case_);
     std::vector<SeedParticle>().swap(case_.particles);
+    std::vector<SeedParticle3D>().swap(case_.particles3D);
     counts_ = countKinds(all);
     if (restart && restart->state.ranks == comm_->getSize()) {
       // The same ranks own the same particles in the same boxes: the run goes on bit for bit.
-      distributed_ = std::make_unique<DistributedParticles<2>>(all, restart->owner, Decomposition(restart->state.boxes),
-                                                               comm_, case_.distribution);
+      distributed_ = std::make_unique<DistributedParticles<Dim>>(
+          all, restart->owner, Decomposition(restart->state.boxes), comm_, case_.distribution);
     } else {
-      distributed_ = std::make_unique<DistributedParticles<2>>(all, comm_, case_.distribution);
+      distributed_ = std::make_unique<DistributedParticles<Dim>>(all, comm_, case_.distribution);
     }
     statistics_.initialImbalance = statistics_.maxImbalance = statistics_.finalImbalance =
         loadImbalance(distributed_->particles(), case_.distribution.weights, *comm_);
@@ -205,12 +235,13 @@ Simulation::Simulation(CaseDescription description, Teuchos::RCP<const Comm> com
   stepOptions.gravity = case_.physics.gravity;
   stepOptions.kinematicViscosity = case_.physics.kinematicViscosity;
   stepOptions.warmStart = case_.solver.warmStart;
-  stepper_ = std::make_unique<TimeStepper<2>>(*distributed_, case_.parameters, case_.method, stepOptions, *solver_);
+  stepper_ = std::make_unique<TimeStepper<Dim>>(*distributed_, case_.parameters, case_.method, stepOptions, *solver_);
   if (case_.wavemaker.enabled) stepper_->setPrescribedBody({case_.wavemaker.paddleIds, case_.wavemaker.motionAt});
-  if (options_.restart) restoreRunState(options_.restart->state);
+  if (restartCheckpoint<Dim>(options_)) restoreRunState(restartCheckpoint<Dim>(options_)->state);
 }
 
-void Simulation::restoreRunState(const RunState& state) {
+template <int Dim>
+void Simulation<Dim>::restoreRunState(const RunState& state) {
   time_ = state.time;
   statistics_ = state.statistics;
   stepper_->phaseTimes() = state.phaseTimes;
@@ -218,7 +249,7 @@ void Simulation::restoreRunState(const RunState& state) {
   restarts_ = state.restarts;
   restarts_.push_back(RestartRecord{state.statistics.steps, state.time, comm_->getSize()});
   startTime_ = state.time;
-  lastCheckpoint_ = options_.restart->path;
+  lastCheckpoint_ = restartCheckpoint<Dim>(options_)->path;
   const int rank = comm_->getRank();
   if (state.ranks == comm_->getSize()) {
     distributed_->addCommunicationVolume(state.volumes.at(rank));
@@ -234,8 +265,9 @@ void Simulation::restoreRunState(const RunState& state) {
   }
 }
 
-RunState Simulation::runState(const SnapshotSeries& snapshots,
-                              const std::map<std::string, std::uint64_t>& csvBytes) const {
+template <int Dim>
+RunState Simulation<Dim>::runState(const SnapshotSeries& snapshots,
+                                   const std::map<std::string, std::uint64_t>& csvBytes) const {
   RunState state;
   state.time = time_;
   state.statistics = statistics_;
@@ -249,30 +281,46 @@ RunState Simulation::runState(const SnapshotSeries& snapshots,
   return state;
 }
 
-Simulation::~Simulation() = default;
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
 
-double Simulation::fluidSpeed() const {
-  const ParticleSet<2>& p = distributed_->particles();
+template <int Dim>
+double Simulation<Dim>::fluidSpeed() const {
+  const ParticleSet<Dim>& p = distributed_->particles();
   const auto owned = std::make_pair(0, p.numOwned);
   return globalMaximum(
-      *comm_, maximumFluidSpeed<2>(Kokkos::subview(p.velocity, owned, Kokkos::ALL), Kokkos::subview(p.kind, owned)));
+      *comm_, maximumFluidSpeed<Dim>(Kokkos::subview(p.velocity, owned, Kokkos::ALL), Kokkos::subview(p.kind, owned)));
 }
 
-std::vector<double> Simulation::probePressures() const {
+template <int Dim>
+std::vector<double> Simulation<Dim>::sensorValues() const {
+  // The sensors are 2D: a 3D case has none (describeCase refuses them).
+  if constexpr (Dim == 2) {
+    return sensors_.evaluate(distributed_->particles(), *comm_);
+  } else {
+    return {};
+  }
+}
+
+template <int Dim>
+std::vector<double> Simulation<Dim>::probePressures() const {
   return trimps::probePressures(case_.probes, distributed_->particles(), *comm_);
 }
 
-double Simulation::probeIntervalAt(double t) const {
+template <int Dim>
+double Simulation<Dim>::probeIntervalAt(double t) const {
   return case_.time.fineWindow.contains(t) ? case_.time.fineWindow.probeInterval : case_.output.probeInterval;
 }
 
-double Simulation::snapshotIntervalAt(double t) const {
+template <int Dim>
+double Simulation<Dim>::snapshotIntervalAt(double t) const {
   const FineWindow& window = case_.time.fineWindow;
   if (window.contains(t) && window.snapshotInterval > 0.0) return window.snapshotInterval;
   return case_.output.snapshotInterval;
 }
 
-double Simulation::nextTimeStep() const {
+template <int Dim>
+double Simulation<Dim>::nextTimeStep() const {
   const TimeSettings& t = case_.time;
   const FineWindow& window = t.fineWindow;
   double dt = t.dt;
@@ -302,7 +350,8 @@ double Simulation::nextTimeStep() const {
   return landingStep(t.end - time_, dt);
 }
 
-StepReport Simulation::step() {
+template <int Dim>
+StepReport Simulation<Dim>::step() {
   const double dt = nextTimeStep();
   StepReport report = stepper_->advance(time_, dt);
   time_ += dt;
@@ -338,7 +387,8 @@ StepReport Simulation::step() {
   return report;
 }
 
-void Simulation::printProgress(const StepReport& report, double wallElapsed, bool force) {
+template <int Dim>
+void Simulation<Dim>::printProgress(const StepReport& report, double wallElapsed, bool force) {
   if (options_.quiet || comm_->getRank() != 0) return;
   if (!force && wallElapsed - lastProgressWall_ < case_.output.progressInterval) return;
   lastProgressWall_ = wallElapsed;
@@ -356,11 +406,12 @@ void Simulation::printProgress(const StepReport& report, double wallElapsed, boo
   out << line << std::endl;
 }
 
-RunStatus Simulation::run() {
+template <int Dim>
+RunStatus Simulation<Dim>::run() {
   const bool writer = comm_->getRank() == 0;
   const double end = case_.time.end;
   const OutputSettings& output = case_.output;
-  const Checkpoint<2>* restart = options_.restart.get();
+  const Checkpoint<Dim>* restart = restartCheckpoint<Dim>(options_);
   const double wallBefore = statistics_.wallSeconds;  // a restarted run's earlier part
   const auto wallStart = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(); };
@@ -501,7 +552,8 @@ RunStatus Simulation::run() {
   return statistics_.status;
 }
 
-std::string Simulation::preview() {
+template <int Dim>
+std::string Simulation<Dim>::preview() {
   stepper_->updateNumberDensity();
   beforeTheFirstStep([&] {
     agreeOnFailure(*comm_, [&] {
@@ -514,11 +566,15 @@ std::string Simulation::preview() {
 
   // The probes and pressure sensors are marked on the picture of the particles.
   std::vector<PreviewMarker> markers;
-  for (const auto& probe : case_.probes) markers.push_back({probe.x, probe.y});
+  // A 3D picture is the slice at mid-y in the x-z plane: the markers at their x and height.
+  for (const auto& probe : case_.probes) markers.push_back({probe.x, Dim == 3 ? probe.z : probe.y});
   for (const auto& sensor : sensors_.pressureSensors()) markers.push_back({sensor.x, sensor.y});
   const std::string path = outputDirectory_ + "/preview.png";
   writePreviewImage(path, distributed_->particles(), case_.parameters.spacing, markers, *comm_);
   return path;
 }
+
+template class Simulation<2>;
+template class Simulation<3>;
 
 }  // namespace trimps

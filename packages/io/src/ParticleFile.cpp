@@ -454,6 +454,30 @@ ParticleFileContents<Dim> readParticleFile(const std::string& path, const std::v
   return contents;
 }
 
+int particleFileDimension(const std::string& path) {
+  silenceHdf5ErrorStack();
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("trimps::particleFileDimension: cannot open '" + path + "'");
+  hsize_t extent[2] = {0, 0};
+  int rank = -1;
+  const hid_t dataset =
+      H5Lexists(file, "coordinates", H5P_DEFAULT) > 0 ? H5Dopen2(file, "coordinates", H5P_DEFAULT) : -1;
+  if (dataset >= 0) {
+    const hid_t space = H5Dget_space(dataset);
+    if (space >= 0) {
+      rank = H5Sget_simple_extent_ndims(space);
+      if (rank == 2) H5Sget_simple_extent_dims(space, extent, nullptr);
+      H5Sclose(space);
+    }
+    H5Dclose(dataset);
+  }
+  H5Fclose(file);
+  if (rank != 2 || (extent[1] != 2 && extent[1] != 3)) {
+    throw std::runtime_error("trimps::particleFileDimension: no N x 2 or N x 3 /coordinates in '" + path + "'");
+  }
+  return static_cast<int>(extent[1]);
+}
+
 template long long writeParticleFile(const std::string&, const HostParticles<2>&, double,
                                      const Teuchos::RCP<const Teuchos::Comm<int>>&, const ParticleFileExtras&);
 template long long writeParticleFile(const std::string&, const HostParticles<3>&, double,

@@ -44,11 +44,30 @@ void raiseRootFailure(const Teuchos::Comm<int>& comm, const std::string& rootFai
 template <int Dim>
 void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particles, double spacing,
                        const std::vector<PreviewMarker>& markers, const Teuchos::Comm<int>& comm) {
-  // The picture's axes: x and the vertical axis (the last), so a 3D set is seen from the side.
+  // The picture's axes: x and the vertical axis (the last). A 3D set is cut at the middle of its
+  // y extent: the particles whose y lies within half a spacing of it (one lattice layer, [yc - l0/2,
+  // yc + l0/2)), seen from the side; a projection would show only the tank's front wall.
   const int axis[2] = {0, Dim - 1};
   const auto position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.position);
   const auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.kind);
   const int owned = particles.numOwned;
+  const double l0 = spacing;
+  double sliceLow = -1.0e300, sliceHigh = 1.0e300;
+  if (Dim == 3) {
+    double yLow = 1.0e300, yHigh = -1.0e300;
+    for (int i = 0; i < owned; ++i) {
+      yLow = std::min(yLow, position(i, 1));
+      yHigh = std::max(yHigh, position(i, 1));
+    }
+    double global = yLow;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, yLow, Teuchos::outArg(global));
+    yLow = global;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, yHigh, Teuchos::outArg(global));
+    yHigh = global;
+    sliceLow = 0.5 * (yLow + yHigh) - 0.5 * l0;
+    sliceHigh = sliceLow + l0;
+  }
+  auto inSlice = [&](int i) { return Dim == 2 || (position(i, 1) >= sliceLow && position(i, 1) < sliceHigh); };
   double lo[2] = {1.0e300, 1.0e300}, hi[2] = {-1.0e300, -1.0e300};
   for (int i = 0; i < owned; ++i) {
     for (int d = 0; d < 2; ++d) {
@@ -56,7 +75,6 @@ void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particle
       hi[d] = std::max(hi[d], position(i, axis[d]));
     }
   }
-  const double l0 = spacing;
   for (int d = 0; d < 2; ++d) {
     double global = lo[d];
     Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, lo[d], Teuchos::outArg(global));
@@ -84,7 +102,9 @@ void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particle
     }
   };
   const double dot = std::max(0.8, 0.45 * l0 * scale);
-  for (int i = 0; i < owned; ++i) plot(position(i, axis[0]), position(i, axis[1]), dot, codeOfKind(kind(i)));
+  for (int i = 0; i < owned; ++i) {
+    if (inSlice(i)) plot(position(i, axis[0]), position(i, axis[1]), dot, codeOfKind(kind(i)));
+  }
   if (comm.getRank() == 0) {  // a cross per marker, larger than a particle
     const int arm = static_cast<int>(std::max(6.0, 1.5 * dot));
     for (const PreviewMarker& marker : markers) {

@@ -9,7 +9,8 @@
 
 namespace trimps {
 
-std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet<2>& particles,
+template <int Dim>
+std::vector<double> probePressures(const std::vector<Probe>& probes, const ParticleSet<Dim>& particles,
                                    const Comm& comm) {
   const auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.globalId);
   const auto pressure = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.pressure);
@@ -38,5 +39,8 @@ std::vector<double> probePressures(const std::vector<Probe>& probes, const Parti
   std::vector<double> values(global.begin(), global.begin() + static_cast<long>(count));
   return values;
 }
+
+template std::vector<double> probePressures(const std::vector<Probe>&, const ParticleSet<2>&, const Comm&);
+template std::vector<double> probePressures(const std::vector<Probe>&, const ParticleSet<3>&, const Comm&);
 
 }  // namespace trimps

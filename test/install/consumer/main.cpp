@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     trimps::SimulationOptions options;
     options.quiet = true;
     options.outputDirectory = argc > 1 ? argv[1] : "consumer_output";
-    trimps::Simulation simulation(c, Teuchos::DefaultComm<int>::getComm(), options);
+    trimps::Simulation<2> simulation(c, Teuchos::DefaultComm<int>::getComm(), options);
     const auto status = simulation.run();
     std::cout << "embedded run: " << simulation.statistics().steps << " steps, status " << static_cast<int>(status)
               << std::endl;

@@ -76,6 +76,10 @@ template <int Dim>
 std::string writeCheckpoint(const std::string& runDirectory, const DistributedParticles<Dim>& particles, RunState state,
                             const std::string& caseText, const Teuchos::RCP<const Comm>& comm);
 
+//! The dimension of the newest complete checkpoint's particles in runDirectory (2 or 3), to choose the
+//! readNewestCheckpoint to call. Throws std::runtime_error as readNewestCheckpoint does.
+int newestCheckpointDimension(const std::string& runDirectory);
+
 //! The newest complete checkpoint of the run in runDirectory (read on the calling rank alone).
 //! Throws std::runtime_error naming the directory when there is none or it cannot be read (a
 //! checkpoint of the other dimension among them).

@@ -40,8 +40,14 @@ struct SimulationOptions {
   //! Continue the run of this checkpoint (readNewestCheckpoint of the output directory) instead of
   //! starting at t = 0: its particles, time, totals and output schedule replace the case's initial
   //! ones; the CSV files, snapshots and index in the output directory continue where it was written.
+  //! Of the run's dimension: a Simulation<Dim> reads restartDimension's Checkpoint<Dim>.
   std::shared_ptr<const Checkpoint<2>> restart;
+  std::shared_ptr<const Checkpoint<3>> restart3D;
 };
+
+//! The checkpoint a Simulation<Dim> restarts from (options.restart or options.restart3D).
+template <int Dim>
+const Checkpoint<Dim>* restartCheckpoint(const SimulationOptions& options);
 
 //! Whether e reports a failed allocation: std::bad_alloc, Kokkos' allocation failure (a
 //! std::runtime_error "Kokkos failed to allocate memory ..." as Kokkos raises it here), or either
@@ -60,11 +66,14 @@ const char* runStatusName(RunStatus status);
 void writeSetupFailureSummary(const std::string& directory, const std::string& caseSource, RunStatus status,
                               const std::string& failure, const Comm& comm);
 
+//! A run of a case of dimension Dim (2 or 3, compiled for both): the case's `dimension` picks the
+//! instantiation (describeCase(...).dimension), and a case of the other dimension is refused.
+template <int Dim>
 class Simulation {
  public:
   //! caseList is a case as read from a file (readCaseFile), checked and described here
   //! (describeCase, with options.caseSource naming it); throws CaseError on bad input before
-  //! anything is written. Collective over comm.
+  //! anything is written, also when its dimension is not Dim. Collective over comm.
   Simulation(const Teuchos::ParameterList& caseList, Teuchos::RCP<const Comm> comm, SimulationOptions options = {});
   //! A case already described (describeCase). Collective over comm.
   Simulation(CaseDescription description, Teuchos::RCP<const Comm> comm, SimulationOptions options = {});
@@ -89,13 +98,13 @@ class Simulation {
 
   double time() const { return time_; }
   //! This rank's particles: owned ones (sorted by global id) first, then ghosts.
-  const ParticleSet<2>& particles() const { return distributed_->particles(); }
-  const DistributedParticles<2>& distributedParticles() const { return *distributed_; }
+  const ParticleSet<Dim>& particles() const { return distributed_->particles(); }
+  const DistributedParticles<Dim>& distributedParticles() const { return *distributed_; }
   //! Collective: the probes' current pressures, in probe order.
   std::vector<double> probePressures() const;
   //! The case's sensors; sensorValues() (collective) evaluates them now, in columnNames() order.
   const Sensors& sensors() const { return sensors_; }
-  std::vector<double> sensorValues() const { return sensors_.evaluate(distributed_->particles(), *comm_); }
+  std::vector<double> sensorValues() const;
   const MpsParameters& parameters() const { return case_.parameters; }
   const Teuchos::ParameterList& validatedCase() const { return case_.validated; }
   //! The run's typed description (its initial particles are freed once distributed).
@@ -122,11 +131,11 @@ class Simulation {
   Teuchos::RCP<const Comm> comm_;
   SimulationOptions options_;
   CaseDescription case_;
-  std::unique_ptr<DistributedParticles<2>> distributed_;
+  std::unique_ptr<DistributedParticles<Dim>> distributed_;
   KindCounts counts_;
   Sensors sensors_;
   std::unique_ptr<PressureSolver> solver_;
-  std::unique_ptr<TimeStepper<2>> stepper_;
+  std::unique_ptr<TimeStepper<Dim>> stepper_;
   std::string outputDirectory_;
   double time_ = 0.0;  //!< the simulated time: its one owner (the stepper is told it each step)
   RunStatistics statistics_;

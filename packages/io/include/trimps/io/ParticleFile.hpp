@@ -57,4 +57,9 @@ struct ParticleFileContents {
 template <int Dim>
 ParticleFileContents<Dim> readParticleFile(const std::string& path, const std::vector<std::string>& textNames = {});
 
+//! The dimension of the particles in a file written by writeParticleFile: the column count of its
+//! /coordinates (2 or 3). Throws std::runtime_error naming the file when it cannot be read or the
+//! count is neither.
+int particleFileDimension(const std::string& path);
+
 }  // namespace trimps

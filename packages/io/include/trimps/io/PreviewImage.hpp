@@ -30,7 +30,9 @@ struct PreviewMarker {
 //! Returns nothing; throws std::runtime_error on every rank (the message of rank 0's failure,
 //! prefixed "rank 0: " on more than one rank) if rank 0 cannot write the file. Every rank must
 //! pass the same path and spacing. The directory of path must exist.
-//! A 3D set is drawn projected on the x-z plane (seen from the side, along y).
+//! A 3D set is drawn as its slice at the middle of its y extent (one lattice layer: the particles
+//! with y in [yc - l0/2, yc + l0/2)), seen from the side in the x-z plane; the picture spans the
+//! x-z bounding box of all particles.
 template <int Dim>
 void writePreviewImage(const std::string& path, const ParticleSet<Dim>& particles, double spacing,
                        const std::vector<PreviewMarker>& markers, const Teuchos::Comm<int>& comm);

@@ -1,0 +1,16 @@
+# A small 3D dam break for the rank-agreement and restart tests: a column of 8 x 6 x 12 = 576 fluid
+# particles at the left of a box tank, about 4400 particles in all, 150 steps. The front runs along
+# x across the tank and reaches the right wall, so on 2 and 3 ranks particles cross rank boundaries.
+trimps:
+  dimension: 3
+  method: CMPS-HS
+  particles: {spacing: 0.01}
+  time: {end: 0.15, dt: 1.0e-3}
+  geometry:
+    tank: {x max: 0.24, y max: 0.06, height: 0.16}
+    fluid:
+      water: {x min: 0.0, x max: 0.08, y min: 0.0, y max: 0.06, z min: 0.0, z max: 0.12}
+  probes:
+    left wall: {x: -0.005, y: 0.025, z: 0.015, kind: wall}
+    right wall: {x: 0.245, y: 0.025, z: 0.015, kind: wall}
+  output: {snapshot interval: 0.05}
