@@ -177,14 +177,23 @@ class Mutator:
         if finer and original:
             # A whole fraction keeps the geometry on the lattice: a valid case, 4 to 16 times as large (a
             # preview of a few seconds), or 10^6 times, which the particle-count limits must refuse. Between
-            # them, a valid case could take minutes: no fuzz case.
-            value = repr(original / self.rng.choice([2, 3, 4, 1000, 10000]))
+            # them, a valid case could take minutes: no fuzz case. In 3D a fraction 1/k makes k^3 times the
+            # particles: only 1/2 (8 times; a quarter made the 3D dam break's preview 4.6 s, 2.5 million
+            # particles, over the 5 s a finer-spacing mutant gets when two run at once).
+            fractions = [2, 1000, 10000] if self.dimension() == 3 else [2, 3, 4, 1000, 10000]
+            value = repr(original / self.rng.choice(fractions))
         else:
             value = self.rng.choice(SPACINGS)
         entry[1][entry[2]][1] = Raw(value)
         self.changes.append(f"spacing = {value}")
         if original and is_number(value) and 0 < float(value) < original / 3:
             self.pending = True
+
+    def dimension(self):
+        try:
+            return int(yaml.safe_load(self.text)["trimps"].get("dimension", 2))
+        except (KeyError, TypeError, ValueError, AttributeError, yaml.YAMLError):
+            return 2
 
     def original_spacing(self):
         try:

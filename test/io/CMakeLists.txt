@@ -44,9 +44,10 @@ add_dependencies(test_io write_io_samples)
 
 set(io_sample_run_directory ${CMAKE_CURRENT_BINARY_DIR}/paraview_sample)
 set(io_sample_json ${CMAKE_CURRENT_BINARY_DIR}/json_sample.json)
+set(io_sample_3d_run_directory ${CMAKE_CURRENT_BINARY_DIR}/paraview_sample_3d)
 
 add_test(NAME io_write_samples
-         COMMAND write_io_samples ${io_sample_run_directory} ${io_sample_json})
+         COMMAND write_io_samples ${io_sample_run_directory} ${io_sample_json} ${io_sample_3d_run_directory})
 set_tests_properties(io_write_samples PROPERTIES LABELS io FIXTURES_SETUP io_samples TIMEOUT 60)
 
 if(TRIMPS_PYTHON3)
@@ -64,4 +65,11 @@ if(TRIMPS_PVPYTHON)
                    ${io_sample_run_directory}/particles.xdmf ${io_sample_run_directory}/expected.json
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(io_xdmf_paraview PROPERTIES LABELS io FIXTURES_REQUIRED io_samples TIMEOUT 300)
+  # The same for a 3D particle set: geometry XYZ, three-component vectors.
+  add_test(NAME io_xdmf_paraview_3d
+           COMMAND ${TRIMPS_PVPYTHON} --force-offscreen-rendering
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf_paraview.py
+                   ${io_sample_3d_run_directory}/particles.xdmf ${io_sample_3d_run_directory}/expected.json
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(io_xdmf_paraview_3d PROPERTIES LABELS io FIXTURES_REQUIRED io_samples TIMEOUT 300)
 endif()

@@ -1,5 +1,5 @@
-"""Checks with ParaView that a TriMPS particles.xdmf opens as a time series, through each of
-ParaView's XDMF readers and through OpenDataFile (what the GUI and scripts use by default).
+"""Checks with ParaView that a TriMPS particles.xdmf (2D or 3D) opens as a time series, through each
+of ParaView's XDMF readers and through OpenDataFile (what the GUI and scripts use by default).
 Run by pvpython: pvpython check_xdmf_paraview.py <absolute path of particles.xdmf> <expected.json>
 expected.json (written by write_io_samples) lists the times and, in row order, ids, pressures,
 points and velocities that each snapshot must hold."""
@@ -65,16 +65,18 @@ def check_reader(reader_name, path, expected, failures):
             fail(f"t={t}: pressure {list(arrays['pressure'])} != {snapshot['pressure']}")
         if [int(i) for i in arrays["id"]] != snapshot["id"]:
             fail(f"t={t}: id {list(arrays['id'])} != {snapshot['id']}")
-        points = [[float(x), float(y)] for x, y, _ in wrapped.Points]
-        if points != snapshot["points"] or any(float(z) != 0.0 for _, _, z in wrapped.Points):
+        dimension = expected.get("dimension", 2)
+        # ParaView's points have three coordinates: a 2D file's z must read 0.
+        points = [[float(c) for c in point[:dimension]] for point in wrapped.Points]
+        if points != snapshot["points"] or (dimension == 2 and any(float(z) != 0.0 for _, _, z in wrapped.Points)):
             fail(f"t={t}: points differ from {snapshot['points']}")
         velocity = arrays["velocity"]
-        # Xdmf3 keeps the stored 2 components; the Xdmf2 reader pads vectors to 3 with z = 0.
+        # Xdmf3 keeps the stored components; the Xdmf2 reader pads 2D vectors to 3 with z = 0.
         components = velocity.shape[1]
-        if components not in (2, 3):
+        if components not in (dimension, 3):
             fail(f"t={t}: velocity has {components} components")
-        elif [[float(u), float(v)] for u, v in velocity[:, :2]] != snapshot["velocity"] or (
-                components == 3 and any(float(w) != 0.0 for w in velocity[:, 2])):
+        elif [[float(c) for c in row[:dimension]] for row in velocity] != snapshot["velocity"] or (
+                dimension == 2 and components == 3 and any(float(w) != 0.0 for w in velocity[:, 2])):
             fail(f"t={t}: velocity differs from {snapshot['velocity']}")
     print(f"{reader_name} ({reader.GetXMLName()}): {len(times)} time steps read")
     simple.Delete(reader)
